@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.18)
+project(hoistdyn VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(HD_WERROR "Treat compiler warnings as errors" OFF)
+option(HD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes
+                    -Wno-unused-parameter)
+if(HD_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(HD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_definitions(_XOPEN_SOURCE=700 HD_VERSION="${PROJECT_VERSION}")
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
+find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(KLU_LIBRARY klu REQUIRED)
+find_library(AMD_LIBRARY amd REQUIRED)
+find_library(COLAMD_LIBRARY colamd REQUIRED)
+find_library(BTF_LIBRARY btf REQUIRED)
+find_library(SSCONFIG_LIBRARY suitesparseconfig REQUIRED)
+find_package(LAPACK REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(cli)
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(benchmarks)

@@ -1,0 +1,19 @@
+# The rope core, the integrator and the I/O around them, as one library.
+add_library(hoistdyn_core STATIC
+  hd_error.c
+  hd_scenario.c
+  hd_scenario_json.c
+  hd_profile.c
+  hd_basis.c
+  hd_model.c
+  hd_assemble.c
+  hd_linsolve.c
+  hd_integrator.c
+  hd_modes.c
+  hd_hoist.c
+)
+target_include_directories(hoistdyn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${CMAKE_SOURCE_DIR}/backends ${KLU_INCLUDE_DIR})
+target_link_libraries(hoistdyn_core PUBLIC PkgConfig::CJSON
+  ${KLU_LIBRARY} ${AMD_LIBRARY} ${COLAMD_LIBRARY} ${BTF_LIBRARY} ${SSCONFIG_LIBRARY}
+  ${LAPACK_LIBRARIES} m)

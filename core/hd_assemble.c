@@ -1,0 +1,234 @@
+/* hd_assemble.c - per-step matrices, residual and Newton matrix of the rope sections and
+ * the native bodies (the derivation is in docs/model.md).
+ *
+ * On xi = x / l the material derivative is D/Dt = d/dt + (v / l)(1 - xi) d/dxi, and the
+ * Galerkin projection of MODEL.md section 6 with test functions phi_i(xi) gives, per family,
+ *     M = rho l A
+ *     C = 2 rho v B + c l A
+ *     K = (EA / l) D  [u]   or  (T0 D + T1 D1) / l  [y]
+ *         + rho (a - 2 v^2 / l) B + rho (v^2 / l) Cc + c v B
+ *     Q = -rho a l b  [u only: the inertial load of the nominal acceleration]
+ * with the constant integrals of hd_galerkin, and the coupling forces
+ *     f_u,i = EA / (2 l^2) int phi_i' Y'^2
+ *     f_y,i = int chi_i' (EA U' Y' / l^2 + EA Y'^3 / (2 l^3))
+ * (U', Y' slopes in xi) by Gauss quadrature. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hd_model.h"
+
+hd_status hd_step_matrices_alloc(hd_step_matrices *sm, const hd_model *m)
+{
+    memset(sm, 0, sizeof *sm);
+    int maxq = 0;
+    for (int s = 0; s < m->n_sec; s++) {
+        const hd_section *sc = &m->sec[s];
+        size_t nu = (size_t)sc->nu, ny = (size_t)sc->ny, ns = nu + ny;
+        double *p = calloc(3 * nu * nu + nu + 3 * ny * ny + ns * ns + ns, sizeof(double));
+        if (!p) return HD_ESYSTEM;
+        sm->Mu[s] = p;
+        sm->Cu[s] = p += nu * nu;
+        sm->Ku[s] = p += nu * nu;
+        sm->Qu[s] = p += nu * nu;
+        sm->My[s] = p += nu;
+        sm->Cy[s] = p += ny * ny;
+        sm->Ky[s] = p += ny * ny;
+        sm->Kn[s] = p += ny * ny;
+        sm->fn[s] = p + ns * ns;
+        if (sc->nq > maxq) maxq = sc->nq;
+    }
+    sm->slopes = calloc(2 * (size_t)maxq, sizeof(double));
+    return sm->slopes ? HD_OK : HD_ESYSTEM;
+}
+
+void hd_step_matrices_free(hd_step_matrices *sm, const hd_model *m)
+{
+    for (int s = 0; s < m->n_sec; s++) free(sm->Mu[s]);
+    free(sm->slopes);
+    memset(sm, 0, sizeof *sm);
+}
+
+/* M, C, K of one family; `tension` selects the lateral stiffness, else the axial one. */
+static void family_matrices(const hd_galerkin *g, const hd_section *sc, const hd_section_frame *f,
+                            double damping, int tension, double *M, double *C, double *K)
+{
+    int n = g->n;
+    double rho = sc->rho, l = f->l, v = f->v, a = f->a;
+    double kB = rho * (a - 2 * v * v / l) + damping * v, kC = rho * v * v / l;
+    double kD = tension ? f->T0 / l : sc->EA / l, kD1 = tension ? f->T1 / l : 0.0;
+    for (int k = 0; k < n * n; k++) {
+        M[k] = rho * l * g->A[k];
+        C[k] = 2 * rho * v * g->B[k] + damping * l * g->A[k];
+        K[k] = kD * g->D[k] + kD1 * g->D1[k] + kB * g->B[k] + kC * g->Cc[k];
+    }
+}
+
+void hd_assemble_linear(const hd_model *m, const hd_frame *fr, hd_step_matrices *sm)
+{
+    for (int s = 0; s < m->n_sec; s++) {
+        const hd_section *sc = &m->sec[s];
+        const hd_section_frame *f = &fr->sec[s];
+        family_matrices(&sc->gu, sc, f, sc->c_u, 0, sm->Mu[s], sm->Cu[s], sm->Ku[s]);
+        family_matrices(&sc->gy, sc, f, sc->c_y, 1, sm->My[s], sm->Cy[s], sm->Ky[s]);
+        for (int i = 0; i < sc->nu; i++) sm->Qu[s][i] = -sc->rho * f->a * f->l * sc->gu.b[i];
+    }
+}
+
+static double dot(const double *a, const double *b, int n)
+{
+    double s = 0;
+    for (int i = 0; i < n; i++) s += a[i] * b[i];
+    return s;
+}
+
+void hd_assemble_nonlinear(const hd_model *m, const hd_frame *fr, const double *q,
+                           int want_tangent, hd_step_matrices *sm)
+{
+    for (int s = 0; s < m->n_sec; s++) {
+        const hd_section *sc = &m->sec[s];
+        int nu = sc->nu, ny = sc->ny, ns = nu + ny;
+        const double *qu = q + sc->off, *qy = qu + nu;
+        double l = fr->sec[s].l, EA = sc->EA;
+        double c2 = EA / (l * l), c3 = EA / (2 * l * l * l);
+        double *fu = sm->fn[s], *fy = fu + nu, *Kn = sm->Kn[s];
+        memset(fu, 0, (size_t)ns * sizeof(double));
+        if (want_tangent) memset(Kn, 0, (size_t)ns * ns * sizeof(double));
+        for (int gq = 0; gq < sc->nq; gq++) {
+            const double *dU = sc->dU + (size_t)gq * nu, *dY = sc->dY + (size_t)gq * ny;
+            double Y = dot(dY, qy, ny);
+            if (Y == 0.0) continue;  /* no lateral slope here: no coupling */
+            double U = dot(dU, qu, nu), w = sc->qw[gq];
+            double au = w * 0.5 * c2 * Y * Y, ay = w * (c2 * U * Y + c3 * Y * Y * Y);
+            for (int i = 0; i < nu; i++) fu[i] += au * dU[i];
+            for (int i = 0; i < ny; i++) fy[i] += ay * dY[i];
+            if (!want_tangent) continue;
+            double kuy = w * c2 * Y, kyy = w * (c2 * U + 3 * c3 * Y * Y);
+            for (int i = 0; i < nu; i++)
+                for (int j = 0; j < ny; j++) {
+                    double v = kuy * dU[i] * dY[j];
+                    Kn[i * ns + nu + j] += v;
+                    Kn[(nu + j) * ns + i] += v;
+                }
+            for (int i = 0; i < ny; i++)
+                for (int j = 0; j < ny; j++) Kn[(nu + i) * ns + nu + j] += kyy * dY[i] * dY[j];
+        }
+    }
+}
+
+static void matvec_add(const double *A, const double *x, int n, double *y)
+{
+    for (int i = 0; i < n; i++) y[i] += dot(A + (size_t)i * n, x, n);
+}
+
+void hd_residual(const hd_model *m, const hd_frame *fr, const hd_step_matrices *sm,
+                 const double *q, const double *qd, const double *qdd, const double *lambda,
+                 double *r)
+{
+    for (int s = 0; s < m->n_sec; s++) {
+        const hd_section *sc = &m->sec[s];
+        int o = sc->off, nu = sc->nu, ny = sc->ny;
+        double *ru = r + o, *ry = ru + nu;
+        for (int i = 0; i < nu; i++) ru[i] = sm->fn[s][i] - sm->Qu[s][i];
+        for (int i = 0; i < ny; i++) ry[i] = sm->fn[s][nu + i];
+        matvec_add(sm->Mu[s], qdd + o, nu, ru);
+        matvec_add(sm->Cu[s], qd + o, nu, ru);
+        matvec_add(sm->Ku[s], q + o, nu, ru);
+        matvec_add(sm->My[s], qdd + o + nu, ny, ry);
+        matvec_add(sm->Cy[s], qd + o + nu, ny, ry);
+        matvec_add(sm->Ky[s], q + o + nu, ny, ry);
+    }
+    for (int b = 0; b < m->n_body; b++) {
+        int d = hd_model_body_dof(m, b);
+        r[d] = fr->body_m[b] * qdd[d] + m->body[b].c * qd[d] + m->body[b].k * q[d] - fr->body_f[b];
+    }
+    for (int c = 0; c < m->n_con; c++)
+        for (int t = m->con_start[c]; t < m->con_start[c + 1]; t++)
+            r[m->con_dof[t]] -= m->con_coef[t] * lambda[c];
+}
+
+void hd_constraint_residual(const hd_model *m, const hd_frame *fr, const double *q, double *phi)
+{
+    for (int c = 0; c < m->n_con; c++) {
+        double v = -fr->g[c];
+        for (int t = m->con_start[c]; t < m->con_start[c + 1]; t++)
+            v += m->con_coef[t] * q[m->con_dof[t]];
+        phi[c] = v;
+    }
+}
+
+void hd_newton_matrix(const hd_model *m, const hd_frame *fr, const hd_step_matrices *sm,
+                      double cm, double cc, double ck, double s, double *Ax)
+{
+    for (int k = 0; k < m->nnz; k++) Ax[k] = 0.0;
+    for (int sec = 0; sec < m->n_sec; sec++) {
+        const hd_section *sc = &m->sec[sec];
+        int nu = sc->nu, ny = sc->ny, ns = nu + ny;
+        const int *map = m->sec_map[sec];
+        const double *Kn = sm->Kn[sec];
+        for (int i = 0; i < ns; i++)
+            for (int j = 0; j < ns; j++) Ax[map[i * ns + j]] = s * ck * Kn[i * ns + j];
+        for (int i = 0; i < nu; i++)
+            for (int j = 0; j < nu; j++) {
+                int k = i * nu + j;
+                Ax[map[i * ns + j]] += s * (cm * sm->Mu[sec][k] + cc * sm->Cu[sec][k] + ck * sm->Ku[sec][k]);
+            }
+        for (int i = 0; i < ny; i++)
+            for (int j = 0; j < ny; j++) {
+                int k = i * ny + j;
+                Ax[map[(nu + i) * ns + nu + j]] +=
+                    s * (cm * sm->My[sec][k] + cc * sm->Cy[sec][k] + ck * sm->Ky[sec][k]);
+            }
+    }
+    for (int b = 0; b < m->n_body; b++)
+        Ax[m->body_diag[b]] = s * (cm * fr->body_m[b] + cc * m->body[b].c + ck * m->body[b].k);
+    for (int c = 0; c < m->n_con; c++)
+        for (int t = m->con_start[c]; t < m->con_start[c + 1]; t++) {
+            Ax[m->con_map[2 * t]] = m->con_coef[t];
+            Ax[m->con_map[2 * t + 1]] = m->con_coef[t];
+        }
+}
+
+void hd_section_fields(const hd_section *s, double l, const double *q, double xi, double *u,
+                       double *u_x, double *y, double *y_x, double *work)
+{
+    int nmax = s->nu > s->ny ? s->nu : s->ny;
+    double *f = work, *df = work + nmax;
+    const double *qu = q + s->off, *qy = qu + s->nu;
+    hd_basis_eval(&s->bu, xi, f, df, NULL);
+    if (u) *u = dot(f, qu, s->nu);
+    if (u_x) *u_x = dot(df, qu, s->nu) / l;
+    hd_basis_eval(&s->by, xi, f, df, NULL);
+    if (y) *y = dot(f, qy, s->ny);
+    if (y_x) *y_x = dot(df, qy, s->ny) / l;
+}
+
+static double quad_form(const double *A, const double *x, int n)
+{
+    double e = 0;
+    for (int i = 0; i < n; i++) e += x[i] * dot(A + (size_t)i * n, x, n);
+    return e;
+}
+
+double hd_mechanical_energy(const hd_model *m, const hd_frame *fr, const hd_step_matrices *sm,
+                            const double *q, const double *qd)
+{
+    double e = 0;
+    for (int s = 0; s < m->n_sec; s++) {
+        const hd_section *sc = &m->sec[s];
+        int o = sc->off, nu = sc->nu, ny = sc->ny;
+        e += 0.5 * (quad_form(sm->Mu[s], qd + o, nu) + quad_form(sm->My[s], qd + o + nu, ny));
+        e += 0.5 * (quad_form(sm->Ku[s], q + o, nu) + quad_form(sm->Ky[s], q + o + nu, ny));
+        double l = fr->sec[s].l, EA = sc->EA;
+        for (int gq = 0; gq < sc->nq; gq++) {
+            double U = dot(sc->dU + (size_t)gq * nu, q + o, nu) / l;
+            double Y = dot(sc->dY + (size_t)gq * ny, q + o + nu, ny) / l;
+            e += l * sc->qw[gq] * EA * (0.5 * U * Y * Y + 0.125 * Y * Y * Y * Y);
+        }
+    }
+    for (int b = 0; b < m->n_body; b++) {
+        int d = hd_model_body_dof(m, b);
+        e += 0.5 * (fr->body_m[b] * qd[d] * qd[d] + m->body[b].k * q[d] * q[d]);
+    }
+    return e;
+}

@@ -1,0 +1,60 @@
+/* hd_basis.h - assumed-mode trial functions on xi = x / l(t) in [0, 1] and the constant
+ * Galerkin integrals built from them (MODEL.md section 7).
+ *
+ * Each family is the paper's trigonometric set (Appendix D) plus a few low-order
+ * "end-slope" functions. The paper's functions all have zero slope at the body end(s), so a
+ * force at that end (u_x = N / EA, or y_x = F / P) can only be approached through the
+ * slowly decaying tail of the series: frequencies then converge like 1 / N (0.9 % error at
+ * N = 8 for the first loop frequency). Adding the static deflection shapes xi (and xi^2)
+ * makes the first frequencies exact to 1e-5 already at N = 4; see docs/model.md. */
+#ifndef HD_BASIS_H
+#define HD_BASIS_H
+
+typedef enum {
+    /* value prescribed at xi = 0 by a constraint (the drum), free at xi = 1 (the car):
+     * {1 - xi, xi, sin((2j - 1) pi xi / 2), j = 1..N}. Lifting ropes, u and y. */
+    HD_BASIS_DRIVEN_FREE = 0,
+    /* both ends tied to bodies by constraints:
+     * {xi, xi^2, cos(j pi xi), j = 0..N}. Compensating ropes, u. */
+    HD_BASIS_FREE_FREE = 1,
+    /* zero at xi = 0 (the pulley's slide rail), free at xi = 1:
+     * {xi, sin((2j - 1) pi xi / 2), j = 1..N}. Compensating ropes, y. */
+    HD_BASIS_PINNED_FREE = 2,
+} hd_basis_kind;
+
+#define HD_BASIS_MAX 70  /* functions in one family: N <= 64 plus the extra functions */
+
+typedef struct {
+    hd_basis_kind kind;
+    int n_trig;        /* N: trigonometric functions */
+    int with_slope;    /* 1: include the end-slope functions (default); 0: the paper's set */
+    int n;             /* number of functions */
+} hd_basis;
+
+/* Sets up the family; returns the number of functions. */
+int hd_basis_init(hd_basis *b, hd_basis_kind kind, int n_trig, int with_slope);
+
+/* Value, first and second derivative of every function at xi (arrays of b->n). Any may be
+ * NULL. */
+void hd_basis_eval(const hd_basis *b, double xi, double *f, double *df, double *ddf);
+
+/* The constant integrals over [0, 1] of one family (row i = test function, col j = trial),
+ * n x n row-major, and the load vector. Computed once per model by composite Gauss. */
+typedef struct {
+    int n;
+    double *A;   /* int phi_i phi_j                   mass */
+    double *B;   /* int (1 - xi) phi_i phi_j'         transport (first order) */
+    double *Cc;  /* int (1 - xi)^2 phi_i phi_j''      transport (second order) */
+    double *D;   /* int phi_i' phi_j'                 stiffness */
+    double *D1;  /* int xi phi_i' phi_j'              stiffness under a linearly varying tension */
+    double *b;   /* int phi_i                         uniform load */
+} hd_galerkin;
+
+/* Allocates and fills g. Returns 0, or -1 when out of memory. */
+int hd_galerkin_build(hd_galerkin *g, const hd_basis *b);
+void hd_galerkin_free(hd_galerkin *g);
+
+/* Gauss-Legendre nodes and weights on [0, 1] (n <= 256). */
+void hd_gauss_legendre01(int n, double *x, double *w);
+
+#endif

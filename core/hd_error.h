@@ -1,0 +1,29 @@
+/* hd_error.h - error reporting for the hoistdyn library.
+ *
+ * Library functions never exit or abort on bad input: they return a status code and, when
+ * the caller passes an hd_error, fill it with a message the caller can print as is. */
+#ifndef HD_ERROR_H
+#define HD_ERROR_H
+
+#include <stdarg.h>
+
+typedef enum {
+    HD_OK = 0,
+    HD_EINPUT = 1,    /* bad scenario, bad option value: the user's input is wrong */
+    HD_ENUMERIC = 2,  /* Newton divergence, NaN, singular matrix: the computation failed */
+    HD_ESYSTEM = 3,   /* out of memory, I/O error, missing plugin */
+} hd_status;
+
+typedef struct {
+    hd_status status;
+    char msg[1024];
+} hd_error;
+
+/* Records a formatted message (printf style) and returns status. err may be NULL. */
+hd_status hd_error_set(hd_error *err, hd_status status, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
+#endif

@@ -1,0 +1,206 @@
+#include "hd_hoist.h"
+
+#include <math.h>
+#include <string.h>
+
+/* Fills an hd_frame from the motion profile (MODEL.md 3 and 5). */
+static void hoist_kinematics(const void *ctx, double t, hd_frame *fr)
+{
+    const hd_hoist *h = ctx;
+    const hd_scenario *sc = &h->sc;
+    double s, v, a;
+    hd_profile_eval(&h->prof, h->frozen ? h->t_frozen : t, &s, &v, &a);
+    if (h->frozen) v = a = 0;
+    double l[4];
+    hd_hoist_lengths(h, h->frozen ? h->t_frozen : t, l);
+    /* lengths change: l1 and l3 shrink with s, l2 and l4 grow */
+    const double dir[4] = {-1, 1, -1, 1};
+    double rg = h->rho * sc->g;
+    memset(fr, 0, sizeof *fr);
+    for (int k = 0; k < 4; k++) {
+        int si = h->sec[k];
+        if (si < 0) continue;
+        hd_section_frame *f = &fr->sec[si];
+        f->l = l[k];
+        f->v = dir[k] * v;
+        f->a = dir[k] * a;
+        f->T0 = hd_hoist_static_tension(h, k, t, 0.0);
+        f->T1 = hd_hoist_static_tension(h, k, t, 1.0) - f->T0;
+        (void)rg;
+    }
+    /* bodies in frames following the nominal motion: C1 rises with s, C2 sinks; the pulley
+     * does not translate but spins up with the loop (left tangent point moves up at v) */
+    double m1 = sc->m_c1, m2 = sc->m_c2;
+    if (!h->tensioned) { /* traditional: compensating rope lumped onto the cars */
+        m1 += h->rho * l[1];
+        m2 += h->rho * l[2];
+    }
+    const int *b = h->body;
+    fr->body_m[b[HD_B_UC1]] = m1;
+    fr->body_f[b[HD_B_UC1]] = -m1 * a;
+    fr->body_m[b[HD_B_YC1]] = m1;
+    fr->body_m[b[HD_B_UC2]] = m2;
+    fr->body_f[b[HD_B_UC2]] = m2 * a;
+    fr->body_m[b[HD_B_YC2]] = m2;
+    if (h->tensioned) {
+        fr->body_m[b[HD_B_UP]] = sc->m_p;
+        fr->body_m[b[HD_B_TH]] = h->J_p;
+        fr->body_f[b[HD_B_TH]] = h->J_p * a / sc->r_p;  /* -J alpha_nom, alpha_nom = -a / r_p */
+    }
+    /* drum runout: e_u = A_u sin(phi), e_y = A_y cos(phi), phi = s / R_d */
+    if (h->frozen) return;
+    double R = sc->R_d, phi = s / R, w = v / R, al = a / R;
+    double sn = sin(phi), cs = cos(phi);
+    for (int k = 0; k < 2; k++) {
+        int cu = h->con[k == 0 ? HD_C_DRUM_U1 : HD_C_DRUM_U4];
+        int cy = h->con[k == 0 ? HD_C_DRUM_Y1 : HD_C_DRUM_Y4];
+        fr->g[cu] = sc->runout_u * sn;
+        fr->g_dd[cu] = sc->runout_u * (cs * al - sn * w * w);
+        fr->g[cy] = sc->runout_y * cs;
+        fr->g_dd[cy] = sc->runout_y * (-sn * al - cs * w * w);
+    }
+}
+
+void hd_hoist_lengths(const hd_hoist *h, double t, double l[4])
+{
+    double s, v, a;
+    hd_profile_eval(&h->prof, t, &s, &v, &a);
+    l[0] = h->sc.l1_initial - s;
+    l[3] = h->sc.l2_initial + s;
+    l[1] = h->loop - l[0];
+    l[2] = h->loop - l[3];
+}
+
+double hd_hoist_static_tension(const hd_hoist *h, int slot, double t, double xi)
+{
+    const hd_scenario *sc = &h->sc;
+    double l[4], rg = h->rho * sc->g;
+    hd_hoist_lengths(h, t, l);
+    switch (slot) {
+    case HD_S1: return sc->m_c1 * sc->g + rg * (l[0] * (1 - xi) + l[1]) + h->T_p;
+    case HD_S4: return sc->m_c2 * sc->g + rg * (l[3] * (1 - xi) + l[2]) + h->T_p;
+    case HD_S2: return h->T_p + rg * l[1] * xi;
+    default: return h->T_p + rg * l[2] * xi;
+    }
+}
+
+double hd_hoist_static_u(const hd_hoist *h, int slot, double t, double xi)
+{
+    double l[4], ub[HD_B_COUNT];
+    hd_hoist_lengths(h, t, l);
+    double T0 = hd_hoist_static_tension(h, slot, t, 0.0);
+    double T1 = hd_hoist_static_tension(h, slot, t, 1.0) - T0;
+    double u = l[slot] * (T0 * xi + 0.5 * T1 * xi * xi) / h->EA;
+    if (slot == HD_S1 || slot == HD_S4) return u;
+    /* compensating sections start at the pulley's tangent points */
+    hd_hoist_static_bodies(h, t, ub);
+    double sign = slot == HD_S2 ? -1 : 1;
+    return u + ub[HD_B_UP] + sign * h->sc.r_p * ub[HD_B_TH];
+}
+
+void hd_hoist_static_elongation(const hd_hoist *h, double t, double e[4])
+{
+    double l[4];
+    hd_hoist_lengths(h, t, l);
+    for (int k = 0; k < 4; k++) {
+        double T0 = hd_hoist_static_tension(h, k, t, 0.0), T1 = hd_hoist_static_tension(h, k, t, 1.0);
+        e[k] = l[k] * 0.5 * (T0 + T1) / h->EA;  /* T is linear in x */
+    }
+}
+
+void hd_hoist_static_bodies(const hd_hoist *h, double t, double ub[HD_B_COUNT])
+{
+    double e[4];
+    hd_hoist_static_elongation(h, t, e);
+    memset(ub, 0, HD_B_COUNT * sizeof(double));
+    ub[HD_B_UC1] = -e[0];   /* hanging from the fixed drum, each car sinks by its rope */
+    ub[HD_B_UC2] = -e[3];
+    if (h->tensioned) {
+        double left = -e[0] - e[1], right = -e[3] - e[2];
+        ub[HD_B_UP] = 0.5 * (left + right);
+        ub[HD_B_TH] = (right - left) / (2 * h->sc.r_p);
+    }
+}
+
+double hd_hoist_trip_time(const hd_hoist *h) { return h->prof.t_trip; }
+double hd_hoist_end_time(const hd_hoist *h) { return h->prof.t_trip + h->sc.t_after; }
+
+double hd_hoist_force_scale(const hd_hoist *h)
+{
+    const hd_scenario *sc = &h->sc;
+    return sc->g * (sc->m_c1 + sc->m_c2 + (h->tensioned ? sc->m_p : 0) + 2 * h->rho * h->loop);
+}
+
+static int add_con(hd_hoist *h, int slot, const char *name, int sec_slot, hd_field f, int end,
+                   int nb, int b0, double c0, int b1, double c1)
+{
+    int bodies[2] = {h->body[b0 < 0 ? 0 : b0], h->body[b1 < 0 ? 0 : b1]};
+    double coef[2] = {c0, c1};
+    h->con[slot] = hd_model_add_constraint(&h->model, name, h->sec[sec_slot], f, end, nb, bodies, coef);
+    return h->con[slot];
+}
+
+hd_status hd_hoist_build(hd_hoist *h, const hd_scenario *sc, int with_slope, hd_error *err)
+{
+    memset(h, 0, sizeof *h);
+    hd_status st = hd_scenario_validate(sc, err);
+    if (st != HD_OK) return st;
+    h->sc = *sc;
+    h->tensioned = sc->variant == HD_VARIANT_TENSIONED;
+    h->rho = hd_scenario_rho_section(sc);
+    h->EA = hd_scenario_EA_section(sc);
+    h->J_p = hd_scenario_J_p(sc);
+    h->loop = hd_scenario_loop_length(sc);
+    h->T_p = h->tensioned ? 0.5 * (sc->m_p * sc->g + sc->F_T) : 0.0;
+    st = hd_profile_init(&h->prof, sc->l1_initial - sc->l1_final, sc->v_max, sc->a_max, sc->j_max, err);
+    if (st != HD_OK) return st;
+    for (int k = 0; k < HD_C_COUNT; k++) h->con[k] = -1;
+    for (int k = 0; k < HD_B_COUNT; k++) h->body[k] = -1;
+    for (int k = 0; k < 4; k++) h->sec[k] = -1;
+    hd_model *m = &h->model;
+    hd_model_init(m);
+    static const char *names[4] = {"lift_left", "comp_left", "comp_right", "lift_right"};
+    for (int k = 0; k < 4; k++) {
+        int lifting = (k == HD_S1 || k == HD_S4);
+        if (!lifting && !h->tensioned) continue;
+        h->sec[k] = hd_model_add_section(m, names[k], lifting ? HD_BASIS_DRIVEN_FREE : HD_BASIS_FREE_FREE,
+                                         lifting ? HD_BASIS_DRIVEN_FREE : HD_BASIS_PINNED_FREE, sc->N_u,
+                                         sc->N_y, with_slope, h->rho, h->EA, sc->c_u, sc->c_y);
+    }
+    /* native backend: the bodies live in the same DAE as the ropes */
+    h->body[HD_B_UC1] = hd_model_add_body(m, "C1_U", 0, 0);
+    h->body[HD_B_YC1] = hd_model_add_body(m, "C1_Y", sc->c_c, sc->k_c);
+    h->body[HD_B_UC2] = hd_model_add_body(m, "C2_U", 0, 0);
+    h->body[HD_B_YC2] = hd_model_add_body(m, "C2_Y", sc->c_c, sc->k_c);
+    if (h->tensioned) {
+        h->body[HD_B_UP] = hd_model_add_body(m, "P_U", sc->c_p, 0);
+        h->body[HD_B_TH] = hd_model_add_body(m, "P_theta", 0, 0);
+    }
+    double r = sc->r_p;
+    add_con(h, HD_C_DRUM_U1, "drum_u1", HD_S1, HD_FIELD_U, 0, 0, -1, 0, -1, 0);
+    add_con(h, HD_C_DRUM_U4, "drum_u4", HD_S4, HD_FIELD_U, 0, 0, -1, 0, -1, 0);
+    add_con(h, HD_C_DRUM_Y1, "drum_y1", HD_S1, HD_FIELD_Y, 0, 0, -1, 0, -1, 0);
+    add_con(h, HD_C_DRUM_Y4, "drum_y4", HD_S4, HD_FIELD_Y, 0, 0, -1, 0, -1, 0);
+    /* section 1 and 4 point down: their u at the car is minus the car's upward U */
+    add_con(h, HD_C_CAR_U1, "car_u1", HD_S1, HD_FIELD_U, 1, 1, HD_B_UC1, 1, -1, 0);
+    add_con(h, HD_C_CAR_U4, "car_u4", HD_S4, HD_FIELD_U, 1, 1, HD_B_UC2, 1, -1, 0);
+    add_con(h, HD_C_CAR_Y1, "car_y1", HD_S1, HD_FIELD_Y, 1, 1, HD_B_YC1, -1, -1, 0);
+    add_con(h, HD_C_CAR_Y4, "car_y4", HD_S4, HD_FIELD_Y, 1, 1, HD_B_YC2, -1, -1, 0);
+    if (h->tensioned) {
+        add_con(h, HD_C_CAR_U2, "car_u2", HD_S2, HD_FIELD_U, 1, 1, HD_B_UC1, -1, -1, 0);
+        add_con(h, HD_C_CAR_U3, "car_u3", HD_S3, HD_FIELD_U, 1, 1, HD_B_UC2, -1, -1, 0);
+        add_con(h, HD_C_CAR_Y2, "car_y2", HD_S2, HD_FIELD_Y, 1, 1, HD_B_YC1, -1, -1, 0);
+        add_con(h, HD_C_CAR_Y3, "car_y3", HD_S3, HD_FIELD_Y, 1, 1, HD_B_YC2, -1, -1, 0);
+        add_con(h, HD_C_PULLEY_U2, "pulley_u2", HD_S2, HD_FIELD_U, 0, 2, HD_B_UP, -1, HD_B_TH, r);
+        add_con(h, HD_C_PULLEY_U3, "pulley_u3", HD_S3, HD_FIELD_U, 0, 2, HD_B_UP, -1, HD_B_TH, -r);
+    }
+    for (int k = 0; k < HD_C_COUNT; k++) {
+        int needed = h->tensioned || !(k == HD_C_CAR_U2 || k == HD_C_CAR_U3 || k == HD_C_CAR_Y2 ||
+                                       k == HD_C_CAR_Y3 || k == HD_C_PULLEY_U2 || k == HD_C_PULLEY_U3);
+        if (needed && h->con[k] < 0) return hd_error_set(err, HD_ESYSTEM, "could not build constraint %d", k);
+    }
+    hd_model_set_kinematics(m, hoist_kinematics, h);
+    return hd_model_finalize(m, err);
+}
+
+void hd_hoist_free(hd_hoist *h) { hd_model_free(&h->model); }

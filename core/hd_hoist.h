@@ -1,0 +1,68 @@
+/* hd_hoist.h - the traction hoist of MODEL.md built from a scenario: four rope sections
+ * (two in the traditional variant), the conveyances and the pulley (native backend), the
+ * drum's motion and excitation, the quasi-static pre-stress and the outputs derived from a
+ * state (static and total displacements, tensions).
+ *
+ * Sections are measured from their reeling end (MODEL.md 4): 1 drum -> C1, 2 pulley -> C1,
+ * 3 pulley -> C2, 4 drum -> C2. Body coordinates are displacements from the nominal motion,
+ * vertical ones positive upwards, the pulley rotation positive counter-clockwise (C1 on the
+ * left), so the pulley's tangent points move by U_p -/+ r_p Theta_p. */
+#ifndef HD_HOIST_H
+#define HD_HOIST_H
+
+#include "hd_model.h"
+#include "hd_profile.h"
+#include "hd_scenario.h"
+
+enum { HD_S1, HD_S2, HD_S3, HD_S4 };                               /* section slots */
+enum { HD_B_UC1, HD_B_YC1, HD_B_UC2, HD_B_YC2, HD_B_UP, HD_B_TH, HD_B_COUNT }; /* bodies */
+
+/* Constraint slots (the multiplier of each is an end force, see hd_model.h). */
+enum {
+    HD_C_DRUM_U1, HD_C_DRUM_U4, HD_C_DRUM_Y1, HD_C_DRUM_Y4,
+    HD_C_CAR_U1, HD_C_CAR_U2, HD_C_CAR_U3, HD_C_CAR_U4,
+    HD_C_CAR_Y1, HD_C_CAR_Y2, HD_C_CAR_Y3, HD_C_CAR_Y4,
+    HD_C_PULLEY_U2, HD_C_PULLEY_U3, HD_C_COUNT
+};
+
+typedef struct {
+    hd_scenario sc;
+    hd_profile prof;
+    double rho, EA, J_p, T_p, loop;   /* derived (section values) */
+    int tensioned;
+    int sec[4];                       /* model section index per slot, -1 if absent */
+    int body[HD_B_COUNT];             /* model body index per slot, -1 if absent */
+    int con[HD_C_COUNT];              /* model constraint index per slot, -1 if absent */
+    int frozen;                       /* 1: lengths frozen at t_frozen, v = a = 0 */
+    double t_frozen;
+    hd_model model;
+} hd_hoist;
+
+/* Builds the model. with_slope = 1 is the default basis (hd_basis.h). The hoist must not move
+ * in memory afterwards (the model's kinematics points to it). */
+hd_status hd_hoist_build(hd_hoist *h, const hd_scenario *sc, int with_slope, hd_error *err);
+void hd_hoist_free(hd_hoist *h);
+
+/* Trip time and simulated end time (trip + motion.t_after). */
+double hd_hoist_trip_time(const hd_hoist *h);
+double hd_hoist_end_time(const hd_hoist *h);
+
+/* Section lengths at t (all four, also in the traditional variant). */
+void hd_hoist_lengths(const hd_hoist *h, double t, double l[4]);
+
+/* Static elongation of each section at t (closed form: int T / EA dx). */
+void hd_hoist_static_elongation(const hd_hoist *h, double t, double e[4]);
+
+/* Static displacement of the body coordinates at t (same slots as the bodies). */
+void hd_hoist_static_bodies(const hd_hoist *h, double t, double ub[HD_B_COUNT]);
+
+/* Static axial displacement of section slot k at xi (along +x of that section). */
+double hd_hoist_static_u(const hd_hoist *h, int slot, double t, double xi);
+
+/* Quasi-static tension of section slot k at xi. */
+double hd_hoist_static_tension(const hd_hoist *h, int slot, double t, double xi);
+
+/* Force scale for Newton's residual test: the weights carried. */
+double hd_hoist_force_scale(const hd_hoist *h);
+
+#endif

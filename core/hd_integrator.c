@@ -1,0 +1,267 @@
+#include "hd_integrator.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+void hd_integrator_default_params(hd_integrator_params *p)
+{
+    p->rho_inf = 0.8;
+    p->newton_tol = 1e-10;
+    p->force_scale = 1.0;
+    p->max_iter = 12;
+    p->reuse_jacobian = 1;
+    p->max_halvings = 3;
+}
+
+static const double constraint_tol = 1e-12; /* [m]: far below the 1e-9 m users are promised */
+
+hd_status hd_integrator_init(hd_integrator *it, const hd_model *m, const hd_integrator_params *p,
+                             hd_error *err)
+{
+    memset(it, 0, sizeof *it);
+    it->m = m;
+    it->p = *p;
+    if (it->p.force_scale <= 0) it->p.force_scale = 1.0;
+    double r = p->rho_inf;
+    it->alpha_m = (2 * r - 1) / (r + 1);
+    it->alpha_f = r / (r + 1);
+    it->gamma = 0.5 + it->alpha_f - it->alpha_m;
+    it->beta = 0.25 * (it->gamma + 0.5) * (it->gamma + 0.5);
+    size_t nq = (size_t)m->n_q, nc = (size_t)m->n_con, n = (size_t)m->n;
+    double *mem = calloc(8 * nq + 2 * nc + n + nc + (size_t)m->nnz + nq, sizeof(double));
+    if (!mem) return hd_error_set(err, HD_ESYSTEM, "out of memory");
+    it->q = mem;
+    it->qd = it->q + nq;
+    it->qdd = it->qd + nq;
+    it->acc = it->qdd + nq;
+    it->q1 = it->acc + nq;
+    it->qd1 = it->q1 + nq;
+    it->qdd1 = it->qd1 + nq;
+    it->acc1 = it->qdd1 + nq;
+    it->lambda = it->acc1 + nq;
+    it->lambda1 = it->lambda + nc;
+    it->rhs = it->lambda1 + nc;
+    it->phi = it->rhs + n;
+    it->Ax = it->phi + nc;
+    it->r = it->Ax + m->nnz;
+    if (hd_step_matrices_alloc(&it->sm, m) != HD_OK) {
+        hd_integrator_free(it);
+        return hd_error_set(err, HD_ESYSTEM, "out of memory");
+    }
+    hd_status st = hd_linsolve_init(&it->ls, m->n, m->Ap, m->Ai, err);
+    if (st != HD_OK) hd_integrator_free(it);
+    return st;
+}
+
+void hd_integrator_free(hd_integrator *it)
+{
+    if (!it->m) return;
+    free(it->q);
+    hd_step_matrices_free(&it->sm, it->m);
+    hd_linsolve_free(&it->ls);
+    memset(it, 0, sizeof *it);
+}
+
+static double norm_inf(const double *x, int n)
+{
+    double v = 0;
+    for (int i = 0; i < n; i++) {
+        double a = fabs(x[i]);
+        if (a > v || a != a) v = a; /* keeps a NaN */
+    }
+    return v;
+}
+
+static void set_frame(hd_integrator *it, double t)
+{
+    it->m->kinematics(it->m->kin_ctx, t, &it->frame);
+    it->frame.t = t;
+}
+
+/* Solves [A G^T; G 0] [x; y] = rhs with the values of the current it->Ax, afresh. */
+static hd_status solve_fresh(hd_integrator *it, hd_error *err)
+{
+    it->factor_valid = 0;
+    hd_status st = hd_linsolve_factor(&it->ls, it->Ax, err);
+    return st != HD_OK ? st : hd_linsolve_solve(&it->ls, it->rhs, err);
+}
+
+hd_status hd_integrator_start(hd_integrator *it, double t0, const double *q0, const double *qd0,
+                              hd_error *err)
+{
+    const hd_model *m = it->m;
+    int nq = m->n_q, nc = m->n_con;
+    hd_status st;
+    it->t = t0;
+    set_frame(it, t0);
+    memset(it->qd, 0, (size_t)nq * sizeof(double));
+    if (q0) {
+        memcpy(it->q, q0, (size_t)nq * sizeof(double));
+        if (qd0) memcpy(it->qd, qd0, (size_t)nq * sizeof(double));
+    } else {
+        /* static state of the frozen configuration: K q + G^T y = 0, G q = g(t0) */
+        hd_frame frozen = it->frame;
+        for (int s = 0; s < m->n_sec; s++) frozen.sec[s].v = frozen.sec[s].a = 0;
+        hd_assemble_linear(m, &frozen, &it->sm);
+        memset(it->q, 0, (size_t)nq * sizeof(double));
+        hd_assemble_nonlinear(m, &frozen, it->q, 1, &it->sm);
+        hd_newton_matrix(m, &frozen, &it->sm, 0, 0, 1, 1, it->Ax);
+        memset(it->rhs, 0, (size_t)m->n * sizeof(double));
+        for (int c = 0; c < nc; c++) it->rhs[nq + c] = frozen.g[c];
+        if ((st = solve_fresh(it, err)) != HD_OK) return st;
+        memcpy(it->q, it->rhs, (size_t)nq * sizeof(double));
+    }
+    /* consistent accelerations: M qdd + G^T y = Q - C qd - K q - f, G qdd = g''(t0) */
+    hd_assemble_linear(m, &it->frame, &it->sm);
+    hd_assemble_nonlinear(m, &it->frame, it->q, 0, &it->sm);
+    memset(it->qdd, 0, (size_t)nq * sizeof(double));
+    memset(it->lambda, 0, (size_t)nc * sizeof(double));
+    hd_residual(m, &it->frame, &it->sm, it->q, it->qd, it->qdd, it->lambda, it->r);
+    for (int i = 0; i < nq; i++) it->rhs[i] = -it->r[i];
+    for (int c = 0; c < nc; c++) it->rhs[nq + c] = it->frame.g_dd[c];
+    hd_newton_matrix(m, &it->frame, &it->sm, 1, 0, 0, 1, it->Ax);
+    if ((st = solve_fresh(it, err)) != HD_OK) return st;
+    memcpy(it->qdd, it->rhs, (size_t)nq * sizeof(double));
+    for (int c = 0; c < nc; c++) it->lambda[c] = -it->rhs[nq + c];
+    memcpy(it->acc, it->qdd, (size_t)nq * sizeof(double));
+    return HD_OK;
+}
+
+typedef enum { STEP_OK, STEP_NAN, STEP_SLOW, STEP_LINALG } step_result;
+
+/* One generalized-alpha step of size h into the trial arrays; the accepted state is not
+ * touched, so a failed step changes nothing. */
+static step_result try_step(hd_integrator *it, double h, double *res_out, int *iters_out,
+                            hd_error *err)
+{
+    const hd_model *m = it->m;
+    int nq = m->n_q, nc = m->n_con;
+    double am = it->alpha_m, af = it->alpha_f, ga = it->gamma, be = it->beta;
+    double bp = (1 - am) / (h * h * be * (1 - af)), gp = ga / (h * be), s = be * h * h;
+    double ftol = it->p.newton_tol * it->p.force_scale;
+    set_frame(it, it->t + h);
+    hd_assemble_linear(m, &it->frame, &it->sm);
+    /* predictor: constant acceleration */
+    for (int i = 0; i < nq; i++) {
+        it->qdd1[i] = it->qdd[i];
+        double a1 = (it->qdd[i] - am * it->acc[i]) / (1 - am);
+        it->q1[i] = it->q[i] + h * it->qd[i] + h * h * ((0.5 - be) * it->acc[i] + be * a1);
+        it->qd1[i] = it->qd[i] + h * ((1 - ga) * it->acc[i] + ga * a1);
+    }
+    memcpy(it->lambda1, it->lambda, (size_t)nc * sizeof(double));
+    if (!it->p.reuse_jacobian || it->factor_h != h) it->factor_valid = 0;
+    int fresh = 0;
+    double dprev = 0;
+    for (int k = 0; k < it->p.max_iter; k++) {
+        int want_tangent = !it->factor_valid;
+        hd_assemble_nonlinear(m, &it->frame, it->q1, want_tangent, &it->sm);
+        hd_residual(m, &it->frame, &it->sm, it->q1, it->qd1, it->qdd1, it->lambda1, it->r);
+        hd_constraint_residual(m, &it->frame, it->q1, it->phi);
+        double rn = norm_inf(it->r, nq), pn = norm_inf(it->phi, nc);
+        *res_out = rn;
+        *iters_out = k;
+        if (!isfinite(rn) || !isfinite(pn)) return STEP_NAN;
+        if (rn <= ftol && pn <= constraint_tol) {
+            if (pn > it->stats.max_constraint_residual) it->stats.max_constraint_residual = pn;
+            if (rn > it->stats.max_residual) it->stats.max_residual = rn;
+            return STEP_OK;
+        }
+        if (!it->factor_valid) {
+            hd_newton_matrix(m, &it->frame, &it->sm, bp, gp, 1, s, it->Ax);
+            if (hd_linsolve_factor(&it->ls, it->Ax, err) != HD_OK) return STEP_LINALG;
+            it->factor_valid = it->p.reuse_jacobian;
+            it->factor_h = h;
+            fresh = 1;
+        }
+        for (int i = 0; i < nq; i++) it->rhs[i] = -s * it->r[i];
+        for (int c = 0; c < nc; c++) it->rhs[nq + c] = -it->phi[c];
+        if (hd_linsolve_solve(&it->ls, it->rhs, err) != HD_OK) return STEP_LINALG;
+        it->stats.newton_iterations++;
+        double dn = norm_inf(it->rhs, nq);
+        for (int i = 0; i < nq; i++) {
+            double d = it->rhs[i];
+            it->q1[i] += d;
+            it->qd1[i] += gp * d;
+            it->qdd1[i] += bp * d;
+        }
+        for (int c = 0; c < nc; c++) it->lambda1[c] -= it->rhs[nq + c] / s;
+        /* stale factors converge slowly: renew them (once per step is enough) */
+        if (it->p.reuse_jacobian && !fresh && k > 0 && (dn > 0.1 * dprev || k >= 3))
+            it->factor_valid = 0;
+        dprev = dn;
+    }
+    return STEP_SLOW;
+}
+
+static void accept(hd_integrator *it, double h)
+{
+    int nq = it->m->n_q;
+    double am = it->alpha_m, af = it->alpha_f;
+    for (int i = 0; i < nq; i++)
+        it->acc1[i] = ((1 - af) * it->qdd1[i] + af * it->qdd[i] - am * it->acc[i]) / (1 - am);
+    double *t;
+#define SWAP(a, b) (t = a, a = b, b = t)
+    SWAP(it->q, it->q1);
+    SWAP(it->qd, it->qd1);
+    SWAP(it->qdd, it->qdd1);
+    SWAP(it->acc, it->acc1);
+    SWAP(it->lambda, it->lambda1);
+#undef SWAP
+    it->t += h;
+    it->stats.steps++;
+}
+
+/* Where the state is largest, for failure messages. */
+static void describe_state(const hd_integrator *it, char *buf, size_t len)
+{
+    const hd_model *m = it->m;
+    int n = snprintf(buf, len, "state at t = %.6f s:", it->t);
+    for (int s = 0; s < m->n_sec && n < (int)len; s++) {
+        const hd_section *sc = &m->sec[s];
+        n += snprintf(buf + n, len - (size_t)n, " %s max|q_u| = %.3g m, max|q_y| = %.3g m;",
+                      sc->name, norm_inf(it->q + sc->off, sc->nu),
+                      norm_inf(it->q + sc->off + sc->nu, sc->ny));
+    }
+    for (int b = 0; b < m->n_body && n < (int)len; b++)
+        n += snprintf(buf + n, len - (size_t)n, " %s = %.3g", m->body[b].name,
+                      it->q[hd_model_body_dof(m, b)]);
+}
+
+static hd_status advance(hd_integrator *it, double h, int depth, hd_error *err)
+{
+    double res = 0;
+    int iters = 0;
+    step_result sr = try_step(it, h, &res, &iters, err);
+    if (sr == STEP_OK) {
+        accept(it, h);
+        return HD_OK;
+    }
+    it->factor_valid = 0;
+    if (depth < it->p.max_halvings) {
+        it->stats.retries++;
+        hd_status st = advance(it, h / 2, depth + 1, err);
+        return st != HD_OK ? st : advance(it, h / 2, depth + 1, err);
+    }
+    char state[sizeof err->msg / 2];
+    describe_state(it, state, sizeof state);
+    const char *why = sr == STEP_NAN    ? "the residual became NaN or infinite"
+                      : sr == STEP_SLOW ? "Newton did not converge"
+                                        : err->msg;
+    char reason[sizeof err->msg];
+    memcpy(reason, why, strnlen(why, sizeof reason - 1));
+    reason[strnlen(why, sizeof reason - 1)] = 0;
+    return hd_error_set(err, HD_ENUMERIC,
+                        "step from t = %.6f s with h = %.3g s failed even after %d halvings: %s "
+                        "(residual %.3g N after %d iterations, tolerance %.3g N); %s",
+                        it->t, h, depth, reason, res, iters + 1,
+                        it->p.newton_tol * it->p.force_scale, state);
+}
+
+hd_status hd_integrator_advance(hd_integrator *it, double h, hd_error *err)
+{
+    hd_error local;
+    if (!err) err = &local;
+    return advance(it, h, 0, err);
+}

@@ -1,0 +1,66 @@
+/* hd_integrator.h - generalized-alpha for the index-3 DAE of hd_model (Arnold and Bruls,
+ * Multibody Syst. Dyn. 18:185-202, 2007; MODEL.md section 8).
+ *
+ * Per step the unknowns q_{n+1}, lambda_{n+1} solve equilibrium and constraints at t_{n+1};
+ * Newton runs on the matrix [beta h^2 S_t, G^T; G, 0] (dynamic rows scaled by beta h^2, so
+ * its condition does not grow like h^-4) with S_t = beta' M + gamma' C + K + K_nl, and
+ * converges when the unscaled residual is below newton_tol times the force scale and the
+ * constraints hold to 1e-12 m. With reuse_jacobian the LU factors are kept across
+ * iterations and steps (modified Newton) and renewed only when the contraction rate says
+ * they went stale; otherwise they are renewed every iteration (full Newton).
+ *
+ * A step that does not converge changes nothing and is retried as two half steps, down to
+ * 1/8 of the step; then hd_integrator_advance fails with the time, the reason and the
+ * state. */
+#ifndef HD_INTEGRATOR_H
+#define HD_INTEGRATOR_H
+
+#include "hd_linsolve.h"
+#include "hd_model.h"
+
+typedef struct {
+    double rho_inf;
+    double newton_tol;     /* relative to force_scale */
+    double force_scale;    /* [N] a typical force of the model (weights); 1 if <= 0 */
+    int max_iter;
+    int reuse_jacobian;
+    int max_halvings;      /* 3: down to h / 8 */
+} hd_integrator_params;
+
+typedef struct {
+    long steps, newton_iterations, factorizations, refactorizations, retries;
+    double max_constraint_residual;   /* max |G q - g| over all accepted steps [m] */
+    double max_residual;              /* max unscaled residual at acceptance [N] */
+} hd_integrator_stats;
+
+typedef struct {
+    const hd_model *m;
+    hd_integrator_params p;
+    double alpha_m, alpha_f, gamma, beta;
+    double t;
+    double *q, *qd, *qdd, *acc, *lambda;          /* accepted state at t */
+    double *q1, *qd1, *qdd1, *acc1, *lambda1;     /* trial state of the current step */
+    double *rhs, *r, *phi, *Ax;
+    hd_step_matrices sm;
+    hd_frame frame;                 /* frame of the last assembled time */
+    hd_linsolve ls;
+    int factor_valid;               /* LU matches the current step size */
+    double factor_h;
+    hd_integrator_stats stats;
+} hd_integrator;
+
+void hd_integrator_default_params(hd_integrator_params *p);
+hd_status hd_integrator_init(hd_integrator *it, const hd_model *m, const hd_integrator_params *p,
+                             hd_error *err);
+void hd_integrator_free(hd_integrator *it);
+
+/* Starts at t0. q0/qd0 NULL: the static state of the frozen configuration at t0 (prescribed
+ * ends at g(t0), at rest). Then consistent accelerations and multipliers from the equations
+ * of motion and the second derivative of the constraints. */
+hd_status hd_integrator_start(hd_integrator *it, double t0, const double *q0, const double *qd0,
+                              hd_error *err);
+
+/* Advances from t to t + h (retrying with smaller steps on failure). */
+hd_status hd_integrator_advance(hd_integrator *it, double h, hd_error *err);
+
+#endif

@@ -1,0 +1,249 @@
+/* hd_model.c - building a model: sections, bodies, constraints, quadrature tables and the
+ * sparse pattern of the Newton matrix. */
+#include "hd_model.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+void hd_model_init(hd_model *m) { memset(m, 0, sizeof *m); }
+
+void hd_model_free(hd_model *m)
+{
+    for (int s = 0; s < m->n_sec; s++) {
+        hd_galerkin_free(&m->sec[s].gu);
+        hd_galerkin_free(&m->sec[s].gy);
+        free(m->sec[s].qw);
+        free(m->sec_map[s]);
+    }
+    free(m->Ap);
+    free(m->Ai);
+    free(m->con_map);
+    free(m->con_start);
+    free(m->con_dof);
+    free(m->con_coef);
+    hd_model_init(m);
+}
+
+int hd_model_add_section(hd_model *m, const char *name, hd_basis_kind u_kind,
+                         hd_basis_kind y_kind, int N_u, int N_y, int with_slope, double rho,
+                         double EA, double c_u, double c_y)
+{
+    if (m->finalized || m->n_sec >= HD_MAX_SECTIONS || N_u < 1 || N_y < 1 || N_u > 64 || N_y > 64)
+        return -1;
+    hd_section *s = &m->sec[m->n_sec];
+    memset(s, 0, sizeof *s);
+    snprintf(s->name, sizeof s->name, "%s", name);
+    s->nu = hd_basis_init(&s->bu, u_kind, N_u, with_slope);
+    s->ny = hd_basis_init(&s->by, y_kind, N_y, with_slope);
+    s->rho = rho;
+    s->EA = EA;
+    s->c_u = c_u;
+    s->c_y = c_y;
+    return m->n_sec++;
+}
+
+int hd_model_add_body(hd_model *m, const char *name, double c, double k)
+{
+    if (m->finalized || m->n_body >= HD_MAX_BODIES) return -1;
+    hd_body *b = &m->body[m->n_body];
+    snprintf(b->name, sizeof b->name, "%s", name);
+    b->c = c;
+    b->k = k;
+    return m->n_body++;
+}
+
+int hd_model_add_constraint(hd_model *m, const char *name, int sec, hd_field field, int end,
+                            int n_body, const int *body, const double *coef)
+{
+    if (m->finalized || m->n_con >= HD_MAX_CONSTRAINTS || sec < 0 || sec >= m->n_sec ||
+        n_body < 0 || n_body > 2)
+        return -1;
+    hd_constraint *c = &m->con[m->n_con];
+    memset(c, 0, sizeof *c);
+    snprintf(c->name, sizeof c->name, "%s", name);
+    c->sec = sec;
+    c->field = field;
+    c->end = end ? 1 : 0;
+    c->n_body = n_body;
+    for (int i = 0; i < n_body; i++) {
+        if (body[i] < 0 || body[i] >= m->n_body) return -1;
+        c->body[i] = body[i];
+        c->body_coef[i] = coef[i];
+    }
+    return m->n_con++;
+}
+
+void hd_model_set_kinematics(hd_model *m, hd_kinematics_fn fn, const void *ctx)
+{
+    m->kinematics = fn;
+    m->kin_ctx = ctx;
+}
+
+/* Gauss points for the quadratic and cubic coupling: the integrands are products of up to
+ * four slopes, so about twice the number of functions keeps the quadrature error far below
+ * the truncation error of the series; forces and energy use the same rule, so the
+ * discrete system stays exactly conservative. */
+static hd_status build_quadrature(hd_section *s)
+{
+    int nmax = s->nu > s->ny ? s->nu : s->ny;
+    s->nq = 2 * nmax + 8;
+    if (s->nq > 256) s->nq = 256;
+    size_t count = (size_t)s->nq * (1 + (size_t)s->nu + (size_t)s->ny) + (size_t)s->nq;
+    s->qw = calloc(count, sizeof(double));
+    if (!s->qw) return HD_ESYSTEM;
+    double *x = s->qw + s->nq;
+    s->dU = x + s->nq;
+    s->dY = s->dU + (size_t)s->nq * s->nu;
+    hd_gauss_legendre01(s->nq, x, s->qw);
+    for (int g = 0; g < s->nq; g++) {
+        hd_basis_eval(&s->bu, x[g], NULL, s->dU + (size_t)g * s->nu, NULL);
+        hd_basis_eval(&s->by, x[g], NULL, s->dY + (size_t)g * s->ny, NULL);
+    }
+    return HD_OK;
+}
+
+typedef struct {
+    int row, col;
+} entry;
+
+static int cmp_entry(const void *a, const void *b)
+{
+    const entry *x = a, *y = b;
+    if (x->col != y->col) return x->col < y->col ? -1 : 1;
+    return (x->row > y->row) - (x->row < y->row);
+}
+
+static int find(const hd_model *m, int row, int col)
+{
+    int lo = m->Ap[col], hi = m->Ap[col + 1] - 1;
+    while (lo <= hi) {
+        int mid = (lo + hi) / 2;
+        if (m->Ai[mid] == row) return mid;
+        if (m->Ai[mid] < row) lo = mid + 1;
+        else hi = mid - 1;
+    }
+    return -1;
+}
+
+/* G row of one constraint: the rope end's basis values, then the body coefficients. */
+static int constraint_terms(const hd_model *m, const hd_constraint *c, int *dof, double *coef)
+{
+    const hd_section *s = &m->sec[c->sec];
+    const hd_basis *b = c->field == HD_FIELD_U ? &s->bu : &s->by;
+    int base = s->off + (c->field == HD_FIELD_U ? 0 : s->nu), k = 0;
+    double f[HD_BASIS_MAX];
+    hd_basis_eval(b, (double)c->end, f, NULL, NULL);
+    for (int j = 0; j < b->n; j++) {
+        if (f[j] == 0.0) continue;  /* exact zeros of sin(0), 1 - 1, ... */
+        dof[k] = base + j;
+        coef[k++] = f[j];
+    }
+    for (int i = 0; i < c->n_body; i++) {
+        dof[k] = hd_model_body_dof(m, c->body[i]);
+        coef[k++] = c->body_coef[i];
+    }
+    return k;
+}
+
+static hd_status build_constraint_rows(hd_model *m)
+{
+    int total = 0;
+    int dof[HD_BASIS_MAX + 2];
+    double coef[HD_BASIS_MAX + 2];
+    for (int c = 0; c < m->n_con; c++) total += constraint_terms(m, &m->con[c], dof, coef);
+    m->con_start = malloc((size_t)(m->n_con + 1) * sizeof(int));
+    m->con_dof = malloc((size_t)total * sizeof(int));
+    m->con_coef = malloc((size_t)total * sizeof(double));
+    m->con_map = malloc(2 * (size_t)total * sizeof(int));
+    if (!m->con_start || !m->con_dof || !m->con_coef || !m->con_map) return HD_ESYSTEM;
+    int k = 0;
+    for (int c = 0; c < m->n_con; c++) {
+        m->con_start[c] = k;
+        int nt = constraint_terms(m, &m->con[c], m->con_dof + k, m->con_coef + k);
+        k += nt;
+    }
+    m->con_start[m->n_con] = k;
+    return HD_OK;
+}
+
+static hd_status build_pattern(hd_model *m)
+{
+    size_t cap = (size_t)m->n_body + 2 * (size_t)m->con_start[m->n_con];
+    for (int s = 0; s < m->n_sec; s++) {
+        size_t ns = (size_t)(m->sec[s].nu + m->sec[s].ny);
+        cap += ns * ns;
+    }
+    entry *e = malloc(cap * sizeof *e);
+    if (!e) return HD_ESYSTEM;
+    size_t k = 0;
+    for (int s = 0; s < m->n_sec; s++) {
+        const hd_section *sc = &m->sec[s];
+        int ns = sc->nu + sc->ny;
+        for (int i = 0; i < ns; i++)
+            for (int j = 0; j < ns; j++) e[k++] = (entry){sc->off + i, sc->off + j};
+    }
+    for (int b = 0; b < m->n_body; b++) {
+        int d = hd_model_body_dof(m, b);
+        e[k++] = (entry){d, d};
+    }
+    for (int c = 0; c < m->n_con; c++)
+        for (int t = m->con_start[c]; t < m->con_start[c + 1]; t++) {
+            e[k++] = (entry){m->n_q + c, m->con_dof[t]};
+            e[k++] = (entry){m->con_dof[t], m->n_q + c};
+        }
+    qsort(e, k, sizeof *e, cmp_entry);
+    m->nnz = (int)k;
+    m->Ap = calloc((size_t)m->n + 1, sizeof(int));
+    m->Ai = malloc(k * sizeof(int));
+    if (!m->Ap || !m->Ai) {
+        free(e);
+        return HD_ESYSTEM;
+    }
+    for (size_t i = 0; i < k; i++) {
+        m->Ai[i] = e[i].row;
+        m->Ap[e[i].col + 1]++;
+    }
+    for (int j = 0; j < m->n; j++) m->Ap[j + 1] += m->Ap[j];
+    free(e);
+    /* where each model entry lives */
+    for (int s = 0; s < m->n_sec; s++) {
+        const hd_section *sc = &m->sec[s];
+        int ns = sc->nu + sc->ny;
+        m->sec_map[s] = malloc((size_t)ns * ns * sizeof(int));
+        if (!m->sec_map[s]) return HD_ESYSTEM;
+        for (int i = 0; i < ns; i++)
+            for (int j = 0; j < ns; j++) m->sec_map[s][i * ns + j] = find(m, sc->off + i, sc->off + j);
+    }
+    for (int b = 0; b < m->n_body; b++) {
+        int d = hd_model_body_dof(m, b);
+        m->body_diag[b] = find(m, d, d);
+    }
+    for (int c = 0; c < m->n_con; c++)
+        for (int t = m->con_start[c]; t < m->con_start[c + 1]; t++) {
+            m->con_map[2 * t] = find(m, m->n_q + c, m->con_dof[t]);     /* G */
+            m->con_map[2 * t + 1] = find(m, m->con_dof[t], m->n_q + c); /* G^T */
+        }
+    return HD_OK;
+}
+
+hd_status hd_model_finalize(hd_model *m, hd_error *err)
+{
+    if (m->finalized) return HD_OK;
+    if (!m->kinematics) return hd_error_set(err, HD_EINPUT, "model has no kinematics");
+    int off = 0;
+    for (int s = 0; s < m->n_sec; s++) {
+        hd_section *sc = &m->sec[s];
+        sc->off = off;
+        off += sc->nu + sc->ny;
+        if (hd_galerkin_build(&sc->gu, &sc->bu) || hd_galerkin_build(&sc->gy, &sc->by) ||
+            build_quadrature(sc) != HD_OK)
+            return hd_error_set(err, HD_ESYSTEM, "out of memory building section %s", sc->name);
+    }
+    m->n_q = off + m->n_body;
+    m->n = m->n_q + m->n_con;
+    if (build_constraint_rows(m) != HD_OK || build_pattern(m) != HD_OK)
+        return hd_error_set(err, HD_ESYSTEM, "out of memory building the sparse pattern");
+    m->finalized = 1;
+    return HD_OK;
+}
