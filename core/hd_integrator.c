@@ -32,7 +32,7 @@ hd_status hd_integrator_init(hd_integrator *it, const hd_model *m, const hd_inte
     size_t nq = (size_t)m->n_q, nc = (size_t)m->n_con, n = (size_t)m->n;
     double *mem = calloc(8 * nq + 2 * nc + n + nc + (size_t)m->nnz + nq, sizeof(double));
     if (!mem) return hd_error_set(err, HD_ESYSTEM, "out of memory");
-    it->q = mem;
+    it->mem = it->q = mem;
     it->qd = it->q + nq;
     it->qdd = it->qd + nq;
     it->acc = it->qdd + nq;
@@ -58,7 +58,7 @@ hd_status hd_integrator_init(hd_integrator *it, const hd_model *m, const hd_inte
 void hd_integrator_free(hd_integrator *it)
 {
     if (!it->m) return;
-    free(it->q);
+    free(it->mem);
     hd_step_matrices_free(&it->sm, it->m);
     hd_linsolve_free(&it->ls);
     memset(it, 0, sizeof *it);

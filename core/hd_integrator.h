@@ -41,6 +41,7 @@ typedef struct {
     double *q, *qd, *qdd, *acc, *lambda;          /* accepted state at t */
     double *q1, *qd1, *qdd1, *acc1, *lambda1;     /* trial state of the current step */
     double *rhs, *r, *phi, *Ax;
+    double *mem;                    /* the one allocation behind all the arrays above */
     hd_step_matrices sm;
     hd_frame frame;                 /* frame of the last assembled time */
     hd_linsolve ls;

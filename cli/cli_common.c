@@ -1,0 +1,102 @@
+#include "cli_common.h"
+
+#include <errno.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "hd_run.h"
+
+int scenario_args_add_set(scenario_args *a, const char *assignment)
+{
+    if (a->n_sets >= MAX_SETS) {
+        fprintf(stderr, "hoistdyn: too many --set options (at most %d)\n", MAX_SETS);
+        return -1;
+    }
+    a->sets[a->n_sets++] = assignment;
+    return 0;
+}
+
+int scenario_args_load(const scenario_args *a, hd_scenario *sc)
+{
+    hd_error err = {0};
+    hd_scenario_default(sc);
+    if (a->file && hd_scenario_load_file(sc, a->file, &err) != HD_OK) {
+        fprintf(stderr, "hoistdyn: %s\n", err.msg);
+        return EXIT_USAGE;
+    }
+    for (int k = 0; k < a->n_sets; k++)
+        if (hd_scenario_set(sc, a->sets[k], &err) != HD_OK) {
+            fprintf(stderr, "hoistdyn: %s\n", err.msg);
+            return EXIT_USAGE;
+        }
+    if (hd_scenario_validate(sc, &err) != HD_OK) {
+        fprintf(stderr, "hoistdyn: %s%s%s\n", a->file ? a->file : "", a->file ? ": " : "", err.msg);
+        return EXIT_USAGE;
+    }
+    return EXIT_OK;
+}
+
+int atomic_open(atomic_file *af, const char *dir, const char *name)
+{
+    snprintf(af->path, sizeof af->path, "%s/%s", dir, name);
+    snprintf(af->tmp, sizeof af->tmp, "%s/.%s.tmp.%ld", dir, name, (long)getpid());
+    af->f = fopen(af->tmp, "w");
+    if (!af->f) {
+        fprintf(stderr, "hoistdyn: cannot write %s: %s\n", af->tmp, strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+int atomic_commit(atomic_file *af)
+{
+    int bad = ferror(af->f);
+    if (fclose(af->f) != 0) bad = 1;
+    af->f = NULL;
+    if (bad || rename(af->tmp, af->path) != 0) {
+        fprintf(stderr, "hoistdyn: cannot write %s: %s\n", af->path, strerror(errno));
+        remove(af->tmp);
+        return -1;
+    }
+    return 0;
+}
+
+void atomic_abort(atomic_file *af)
+{
+    if (af->f) fclose(af->f);
+    af->f = NULL;
+    remove(af->tmp);
+}
+
+int make_dirs(const char *path)
+{
+    char buf[4096];
+    snprintf(buf, sizeof buf, "%s", path);
+    for (char *p = buf + 1; *p; p++) {
+        if (*p != '/') continue;
+        *p = 0;
+        if (mkdir(buf, 0777) != 0 && errno != EEXIST) return -1;
+        *p = '/';
+    }
+    if (mkdir(buf, 0777) != 0 && errno != EEXIST) return -1;
+    struct stat st;
+    return stat(buf, &st) == 0 && S_ISDIR(st.st_mode) ? 0 : -1;
+}
+
+static double last_progress;
+
+void progress_line(void *ctx, double t, double t_end)
+{
+    (void)ctx;
+    if (!isatty(STDERR_FILENO)) return;
+    double now = hd_wall_time();
+    if (now - last_progress < 0.2 && t < t_end) return;
+    last_progress = now;
+    fprintf(stderr, "\r  t = %7.2f of %.2f s (%3.0f %%)", t, t_end, 100.0 * t / t_end);
+}
+
+void progress_done(void)
+{
+    if (isatty(STDERR_FILENO)) fprintf(stderr, "\r%60s\r", "");
+}

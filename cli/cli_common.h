@@ -1,0 +1,45 @@
+/* cli_common.h - what the subcommands share: reading the scenario from a file and --set
+ * overrides, atomic output files, exit codes. */
+#ifndef CLI_COMMON_H
+#define CLI_COMMON_H
+
+#include <stdio.h>
+
+#include "hd_scenario.h"
+
+enum { EXIT_OK = 0, EXIT_FAILED = 1, EXIT_USAGE = 2 };
+
+#define MAX_SETS 128
+
+typedef struct {
+    const char *file;          /* scenario file or NULL for the built-in base case */
+    const char *sets[MAX_SETS];
+    int n_sets;
+} scenario_args;
+
+/* Adds a --set assignment; returns 0 or prints an error and returns -1. */
+int scenario_args_add_set(scenario_args *a, const char *assignment);
+
+/* Defaults, then the file, then the --set overrides, then validation. Prints the error and
+ * returns EXIT_USAGE on bad input, EXIT_OK otherwise. */
+int scenario_args_load(const scenario_args *a, hd_scenario *sc);
+
+/* An output file written under a temporary name and renamed into place on commit, so that
+ * readers never see a half-written file. */
+typedef struct {
+    FILE *f;
+    char path[4096], tmp[4096];
+} atomic_file;
+
+int atomic_open(atomic_file *af, const char *dir, const char *name);
+int atomic_commit(atomic_file *af);   /* 0 on success; on failure the temporary is removed */
+void atomic_abort(atomic_file *af);
+
+/* mkdir -p; 0 on success. */
+int make_dirs(const char *path);
+
+/* Progress line on stderr, only when stderr is a terminal. */
+void progress_line(void *ctx, double t, double t_end);
+void progress_done(void);
+
+#endif

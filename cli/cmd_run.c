@@ -1,0 +1,245 @@
+/* hoistdyn run: simulate a trip and write its time series, rope fields and run record. */
+#include <cJSON.h>
+#include <getopt.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli_common.h"
+#include "commands.h"
+#include "hd_run.h"
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "Usage: hoistdyn run [SCENARIO.json] [options]\n"
+            "Simulates the hoist's trip (the paper's base case when no file is given) and writes\n"
+            "timeseries.csv, fields.csv and run.json into the output folder.\n\n"
+            "  -o, --out DIR          output folder (default: out)\n"
+            "  -s, --set KEY=VALUE    override one scenario value, e.g. --set pulley.F_T=2e5\n"
+            "      --print-scenario   print the effective scenario as JSON and exit\n"
+            "      --no-fields        skip the rope fields (fields.csv)\n"
+            "  -q, --quiet            no summary on stdout\n"
+            "  -h, --help             this text\n\n"
+            "Exit status: 0 done, 1 the simulation failed, 2 bad input.\n");
+}
+
+static int write_csv(const char *dir, const char *name, int nrow, int ncol, const double *data,
+                     const double *tcol, const char *const *names, int (*namefn)(int, char *, int, const void *),
+                     const void *ctx)
+{
+    atomic_file af;
+    if (atomic_open(&af, dir, name)) return -1;
+    char buf[64];
+    if (tcol) fputs("t,", af.f);
+    for (int c = 0; c < ncol; c++) {
+        if (names) fputs(names[c], af.f);
+        else {
+            namefn(c, buf, sizeof buf, ctx);
+            fputs(buf, af.f);
+        }
+        fputc(c + 1 < ncol ? ',' : '\n', af.f);
+    }
+    for (int r = 0; r < nrow; r++) {
+        if (tcol) fprintf(af.f, "%.6f,", tcol[r]);
+        const double *row = data + (size_t)r * ncol;
+        for (int c = 0; c < ncol; c++) fprintf(af.f, "%.10g%c", row[c], c + 1 < ncol ? ',' : '\n');
+    }
+    return atomic_commit(&af);
+}
+
+typedef struct {
+    const hd_hoist *h;
+    int points;
+} field_names;
+
+static int field_name(int k, char *buf, int len, const void *ctx)
+{
+    const field_names *fn = ctx;
+    hd_observe_field_name(fn->h, fn->points, k, buf, len);
+    return 0;
+}
+
+/* Largest absolute value (and where) of one channel. */
+static double channel_max(const hd_run_result *r, const char *name, double *t_at)
+{
+    int c = hd_observe_find(&r->ch, name);
+    double m = 0;
+    if (c < 0) return NAN;
+    for (int k = 0; k < r->n_samples; k++) {
+        double v = fabs(r->series[(size_t)k * r->ch.n + c]);
+        if (v > m) {
+            m = v;
+            if (t_at) *t_at = r->series[(size_t)k * r->ch.n];
+        }
+    }
+    return m;
+}
+
+static double traction_ratio(const hd_run_result *r, double *min_tension)
+{
+    int a = hd_observe_find(&r->ch, "T_drum_left"), b = hd_observe_find(&r->ch, "T_drum_right");
+    double worst = 0;
+    *min_tension = INFINITY;
+    for (int k = 0; k < r->n_samples; k++) {
+        double x = r->series[(size_t)k * r->ch.n + a], y = r->series[(size_t)k * r->ch.n + b];
+        double ratio = x > y ? x / y : y / x;
+        if (ratio > worst) worst = ratio;
+        if (x < *min_tension) *min_tension = x;
+        if (y < *min_tension) *min_tension = y;
+    }
+    return worst;
+}
+
+static const char *summary_channels[] = {"C1_U_dyn", "C2_U_dyn", "P_U_dyn", "C1_Y", "C2_Y", "P_theta_dyn"};
+
+static cJSON *run_record(const hd_hoist *h, const hd_run_result *r, int fields)
+{
+    cJSON *o = cJSON_CreateObject();
+    cJSON_AddStringToObject(o, "hoistdyn_version", HD_VERSION);
+    cJSON_AddStringToObject(o, "backend", "native");
+    char *sj = hd_scenario_to_json(&h->sc);
+    cJSON_AddItemToObject(o, "scenario", sj ? cJSON_Parse(sj) : cJSON_CreateNull());
+    free(sj);
+    cJSON *t = cJSON_AddObjectToObject(o, "time");
+    cJSON_AddNumberToObject(t, "trip_s", hd_hoist_trip_time(h));
+    cJSON_AddNumberToObject(t, "simulated_s", r->t_end);
+    cJSON_AddNumberToObject(t, "step_s", r->h);
+    cJSON *s = cJSON_AddObjectToObject(o, "solver");
+    cJSON_AddStringToObject(s, "method", "generalized-alpha (index 3, scaled), KLU");
+    cJSON_AddNumberToObject(s, "steps", (double)r->stats.steps);
+    cJSON_AddNumberToObject(s, "newton_iterations", (double)r->stats.newton_iterations);
+    cJSON_AddNumberToObject(s, "factorizations", (double)r->factorizations);
+    cJSON_AddNumberToObject(s, "refactorizations", (double)r->refactorizations);
+    cJSON_AddNumberToObject(s, "retries", (double)r->stats.retries);
+    cJSON_AddNumberToObject(s, "max_constraint_residual_m", r->stats.max_constraint_residual);
+    cJSON_AddNumberToObject(s, "max_equilibrium_residual_N", r->stats.max_residual);
+    cJSON_AddNumberToObject(s, "coordinates", h->model.n_q);
+    cJSON_AddNumberToObject(s, "constraints", h->model.n_con);
+    cJSON_AddNumberToObject(o, "wall_time_s", r->wall_s);
+    cJSON_AddNumberToObject(o, "real_time_factor", r->t_end / r->wall_s);
+    cJSON *sum = cJSON_AddObjectToObject(o, "summary");
+    for (size_t k = 0; k < sizeof summary_channels / sizeof *summary_channels; k++) {
+        double v = channel_max(r, summary_channels[k], NULL);
+        if (!isnan(v)) {
+            char key[64];
+            snprintf(key, sizeof key, "max_abs_%s", summary_channels[k]);
+            cJSON_AddNumberToObject(sum, key, v);
+        }
+    }
+    double tmin, ratio = traction_ratio(r, &tmin);
+    cJSON_AddNumberToObject(sum, "max_drum_tension_ratio", ratio);
+    cJSON_AddNumberToObject(sum, "min_drum_tension_N", tmin);
+    cJSON *files = cJSON_AddArrayToObject(o, "files");
+    cJSON_AddItemToArray(files, cJSON_CreateString("timeseries.csv"));
+    if (fields) cJSON_AddItemToArray(files, cJSON_CreateString("fields.csv"));
+    return o;
+}
+
+static int write_outputs(const char *dir, const hd_hoist *h, const hd_run_result *r, int fields)
+{
+    if (make_dirs(dir) != 0) {
+        fprintf(stderr, "hoistdyn: cannot create output folder %s\n", dir);
+        return -1;
+    }
+    if (write_csv(dir, "timeseries.csv", r->n_samples, r->ch.n, r->series, NULL, r->ch.name, NULL, NULL))
+        return -1;
+    field_names fn = {h, h->sc.output_points};
+    if (fields && write_csv(dir, "fields.csv", r->n_field_samples, r->n_fields, r->fields, r->field_t,
+                            NULL, field_name, &fn))
+        return -1;
+    cJSON *rec = run_record(h, r, fields);
+    char *text = cJSON_Print(rec);
+    cJSON_Delete(rec);
+    atomic_file af;
+    if (!text || atomic_open(&af, dir, "run.json")) {
+        free(text);
+        return -1;
+    }
+    fputs(text, af.f);
+    fputc('\n', af.f);
+    free(text);
+    return atomic_commit(&af);
+}
+
+static void print_summary(const hd_hoist *h, const hd_run_result *r, const char *dir)
+{
+    printf("hoistdyn %s: %s system, backend native, N_u = %d, N_y = %d, h = %.3g s\n", HD_VERSION,
+           h->tensioned ? "tensioned" : "traditional", h->sc.N_u, h->sc.N_y, r->h);
+    printf("  trip %.2f s simulated to %.2f s in %.3f s wall (%.0f x real time)\n",
+           hd_hoist_trip_time(h), r->t_end, r->wall_s, r->t_end / r->wall_s);
+    printf("  %ld steps, %ld Newton iterations, %ld factorizations + %ld refactorizations, %ld retries\n",
+           r->stats.steps, r->stats.newton_iterations, r->factorizations, r->refactorizations,
+           r->stats.retries);
+    printf("  max constraint residual %.2e m\n", r->stats.max_constraint_residual);
+    for (size_t k = 0; k < sizeof summary_channels / sizeof *summary_channels; k++) {
+        double t = 0, v = channel_max(r, summary_channels[k], &t);
+        if (!isnan(v)) printf("  max |%s| = %.4g at t = %.2f s\n", summary_channels[k], v, t);
+    }
+    double tmin, ratio = traction_ratio(r, &tmin);
+    printf("  drum: min rope tension %.4g N, max tension ratio T_tight/T_slack %.4f\n", tmin, ratio);
+    printf("  results in %s/\n", dir);
+}
+
+int cmd_run(int argc, char **argv)
+{
+    static const struct option opts[] = {
+        {"out", required_argument, NULL, 'o'},   {"set", required_argument, NULL, 's'},
+        {"print-scenario", no_argument, NULL, 'P'}, {"no-fields", no_argument, NULL, 'F'},
+        {"quiet", no_argument, NULL, 'q'},       {"help", no_argument, NULL, 'h'},
+        {NULL, 0, NULL, 0}};
+    scenario_args sa = {0};
+    const char *out = "out";
+    int print_only = 0, fields = 1, quiet = 0, c;
+    while ((c = getopt_long(argc, argv, "o:s:qh", opts, NULL)) != -1) {
+        switch (c) {
+        case 'o': out = optarg; break;
+        case 's':
+            if (scenario_args_add_set(&sa, optarg)) return EXIT_USAGE;
+            break;
+        case 'P': print_only = 1; break;
+        case 'F': fields = 0; break;
+        case 'q': quiet = 1; break;
+        case 'h': usage(stdout); return EXIT_OK;
+        default: usage(stderr); return EXIT_USAGE;
+        }
+    }
+    if (optind < argc) sa.file = argv[optind++];
+    if (optind < argc) {
+        fprintf(stderr, "hoistdyn run: unexpected argument '%s' (one scenario file at most)\n", argv[optind]);
+        return EXIT_USAGE;
+    }
+    hd_scenario sc;
+    int rc = scenario_args_load(&sa, &sc);
+    if (rc != EXIT_OK) return rc;
+    if (print_only) {
+        char *j = hd_scenario_to_json(&sc);
+        if (!j) return EXIT_FAILED;
+        puts(j);
+        free(j);
+        return EXIT_OK;
+    }
+    hd_hoist *h = malloc(sizeof *h);
+    hd_error err = {0};
+    if (!h || hd_hoist_build(h, &sc, 1, &err) != HD_OK) {
+        fprintf(stderr, "hoistdyn: %s\n", h ? err.msg : "out of memory");
+        free(h);
+        return err.status == HD_EINPUT ? EXIT_USAGE : EXIT_FAILED;
+    }
+    hd_run_result res;
+    hd_status st = hd_run_trip(h, fields, progress_line, NULL, &res, &err);
+    progress_done();
+    if (st != HD_OK) {
+        fprintf(stderr, "hoistdyn: simulation failed: %s\n", err.msg);
+        hd_hoist_free(h);
+        free(h);
+        return EXIT_FAILED;
+    }
+    rc = write_outputs(out, h, &res, fields) ? EXIT_FAILED : EXIT_OK;
+    if (rc == EXIT_OK && !quiet) print_summary(h, &res, out);
+    hd_run_result_free(&res);
+    hd_hoist_free(h);
+    free(h);
+    return rc;
+}

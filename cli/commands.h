@@ -1,0 +1,8 @@
+/* commands.h - the subcommands of the hoistdyn program. */
+#ifndef COMMANDS_H
+#define COMMANDS_H
+
+int cmd_run(int argc, char **argv);
+int cmd_modes(int argc, char **argv);
+
+#endif

@@ -1,0 +1,40 @@
+/* hoistdyn: the command-line program. */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli_common.h"
+#include "commands.h"
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "Usage: hoistdyn COMMAND [options]\n"
+            "Dynamics of a traction hoist with a tensioned, damped compensating pulley: ropes as\n"
+            "axially moving continua (assumed modes), bodies and constraints solved as one DAE.\n\n"
+            "Commands:\n"
+            "  run      simulate a trip and write time series, rope fields and a run record\n"
+            "  modes    natural frequencies of the configuration frozen at one time\n\n"
+            "  hoistdyn COMMAND --help   options of a command\n"
+            "  hoistdyn --version        version\n");
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        usage(stderr);
+        return EXIT_USAGE;
+    }
+    const char *cmd = argv[1];
+    if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) {
+        usage(stdout);
+        return EXIT_OK;
+    }
+    if (!strcmp(cmd, "--version") || !strcmp(cmd, "-V")) {
+        printf("hoistdyn %s\n", HD_VERSION);
+        return EXIT_OK;
+    }
+    if (!strcmp(cmd, "run")) return cmd_run(argc - 1, argv + 1);
+    if (!strcmp(cmd, "modes")) return cmd_modes(argc - 1, argv + 1);
+    fprintf(stderr, "hoistdyn: unknown command '%s' (commands: run, modes; see hoistdyn --help)\n", cmd);
+    return EXIT_USAGE;
+}

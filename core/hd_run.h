@@ -1,0 +1,39 @@
+/* hd_run.h - one simulation of a hoist from rest through its trip: integrator set-up, the
+ * loop over output intervals and the sampled results, held in memory (the CLI writes them
+ * atomically once the run has succeeded, so a failed run leaves no partial files). */
+#ifndef HD_RUN_H
+#define HD_RUN_H
+
+#include "hd_hoist.h"
+#include "hd_integrator.h"
+#include "hd_observe.h"
+
+typedef void (*hd_progress_fn)(void *ctx, double t, double t_end);
+
+typedef struct {
+    hd_channels ch;
+    int n_samples;          /* rows of series */
+    double *series;         /* n_samples x ch.n */
+    int n_fields, n_field_samples, field_every;
+    double *field_t;        /* n_field_samples */
+    double *fields;         /* n_field_samples x n_fields */
+    double h;               /* step used: the largest <= numerics.h dividing 1 / output.rate */
+    double t_end;
+    double wall_s;
+    hd_integrator_stats stats;
+    long factorizations, refactorizations;
+} hd_run_result;
+
+/* Runs the hoist. want_fields = 0 skips the rope fields. progress may be NULL. On failure the
+ * result is freed and err says when and why. */
+hd_status hd_run_trip(const hd_hoist *h, int want_fields, hd_progress_fn progress, void *ctx,
+                      hd_run_result *res, hd_error *err);
+void hd_run_result_free(hd_run_result *res);
+
+/* The integrator settings of a scenario. */
+void hd_run_integrator_params(const hd_hoist *h, hd_integrator_params *p);
+
+/* Wall clock in seconds (monotonic). */
+double hd_wall_time(void);
+
+#endif

@@ -1,0 +1,352 @@
+/* hd_scenario.c - the key table, defaults, range and consistency checks, derived quantities.
+ *
+ * Every key is declared once, in `keys` below; the JSON reader and writer (hd_scenario_json.c),
+ * --set, hd_scenario_default and hd_scenario_validate all walk that table. */
+#include "hd_scenario.h"
+
+#include <limits.h>
+#include <locale.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hd_profile.h"
+
+#define HD_PI 3.14159265358979323846
+
+/* Enum fields are read and written as int (hd_variant is the only enum so far). */
+_Static_assert(sizeof(hd_variant) == sizeof(int), "enum fields are stored as int");
+
+static const char *const variant_names[] = {"tensioned", "traditional", NULL};
+
+/* Range shorthands for the table rows. */
+#define RANGE(bits, l, h) .range = (bits), .lo = (l), .hi = (h)
+#define POSITIVE RANGE(HD_RANGE_LO | HD_RANGE_LO_OPEN, 0, 0)
+#define NONNEG RANGE(HD_RANGE_LO, 0, 0)
+#define CLOSED(l, h) RANGE(HD_RANGE_LO | HD_RANGE_HI, l, h)
+#define ATLEAST(l) RANGE(HD_RANGE_LO, l, 0)
+
+/* Rows; not built on each other, because a RANGE argument passed on would be expanded into
+ * its commas before the inner macro sees it. */
+#define DBL(grp, nm, field, rng, dflt, unt, dc)                                               \
+    {.group = grp, .name = nm, .type = HD_KEY_DOUBLE, .offset = offsetof(hd_scenario, field), \
+     rng, .def = dflt, .unit = unt, .doc = dc}
+#define INT(grp, nm, field, rng, dflt, dc)                                                    \
+    {.group = grp, .name = nm, .type = HD_KEY_INT, .offset = offsetof(hd_scenario, field),    \
+     rng, .def = dflt, .unit = "-", .doc = dc}
+
+/* Defaults: MODEL.md section 2 (the paper's Table 1 and hoistdyn's documented choices). The
+ * rope damping gives about 1 % modal damping, c = 2 zeta omega rho_section, in the
+ * rope-dominated first modes: longitudinal 0.54 Hz (3.4 rad/s) -> 2.6, lateral 0.083 Hz
+ * (0.52 rad/s) -> 0.4. */
+static const hd_scenario_key keys[] = {
+    {.group = "system", .name = "variant", .type = HD_KEY_ENUM,
+     .offset = offsetof(hd_scenario, variant), CLOSED(0, 1), .def = HD_VARIANT_TENSIONED,
+     .names = variant_names, .unit = "-",
+     .doc = "tensioned: pulley P hangs in the compensating loop; traditional: no pulley, the "
+            "compensating rope is lumped onto the conveyances"},
+
+    DBL("rope", "rho", rho, POSITIVE, 9.56, "kg/m", "linear density of one rope"),
+    INT("rope", "count", n_ropes, ATLEAST(1), 4, "parallel ropes acting as one section"),
+    DBL("rope", "E", E, POSITIVE, 1.02e11, "Pa", "Young's modulus of the rope"),
+    DBL("rope", "d", d, POSITIVE, 0.048, "m", "rope diameter; area pi d^2/4 per rope"),
+    DBL("rope", "c_u", c_u, NONNEG, 2.6, "N s/m^2",
+        "longitudinal viscous damping per unit length of the section"),
+    DBL("rope", "c_y", c_y, NONNEG, 0.4, "N s/m^2",
+        "lateral viscous damping per unit length of the section"),
+
+    DBL("conveyance", "m_c1", m_c1, POSITIVE, 61000, "kg", "mass of conveyance C1 (ascending)"),
+    DBL("conveyance", "m_c2", m_c2, POSITIVE, 61000, "kg", "mass of conveyance C2 (descending)"),
+    DBL("conveyance", "k_c", k_c, NONNEG, 2.1e5, "N/m", "lateral guide stiffness, each conveyance"),
+    DBL("conveyance", "c_c", c_c, NONNEG, 1.4e4, "N s/m", "lateral guide damping, each conveyance"),
+
+    DBL("pulley", "m_p", m_p, POSITIVE, 4000, "kg", "mass of the tensioned pulley"),
+    DBL("pulley", "r_p", r_p, POSITIVE, 2.25, "m", "pulley radius"),
+    DBL("pulley", "J_p", J_p, NONNEG, 0, "kg m^2",
+        "pulley moment of inertia; 0 = solid disc m_p r_p^2 / 2"),
+    DBL("pulley", "F_T", F_T, NONNEG, 7e4, "N", "terminal tension of the tension blocks"),
+    DBL("pulley", "c_p", c_p, NONNEG, 0, "N s/m", "damping cylinder from the pulley to the ground"),
+
+    DBL("geometry", "l1_initial", l1_initial, POSITIVE, 853, "m",
+        "left lifting rope (drum to C1) at the start"),
+    DBL("geometry", "l1_final", l1_final, POSITIVE, 30, "m",
+        "left lifting rope at the end; < l1_initial, travel = l1_initial - l1_final"),
+    DBL("geometry", "l2_initial", l2_initial, POSITIVE, 30, "m",
+        "left compensating rope (C1 to pulley) at the start; loop = l1_initial + l2_initial"),
+
+    DBL("motion", "v_max", v_max, POSITIVE, 13.66, "m/s", "cruise speed of the rope"),
+    DBL("motion", "a_max", a_max, POSITIVE, 0.75, "m/s^2", "acceleration and deceleration limit"),
+    DBL("motion", "j_max", j_max, NONNEG, 0, "m/s^3",
+        "jerk limit; 0 = none (trapezoidal velocity), > 0 = S-curve"),
+    DBL("motion", "t_after", t_after, NONNEG, 0, "s", "simulated time at rest after the trip"),
+
+    DBL("drum", "R_d", R_d, POSITIVE, 2.25, "m",
+        "drum radius; drum angle phi = s / R_d, excitation frequency v / R_d"),
+    DBL("drum", "runout_u", runout_u, RANGE(HD_RANGE_LO | HD_RANGE_HI | HD_RANGE_HI_OPEN, 0, 0.1),
+        0.002, "m", "longitudinal drum excitation e_u = runout_u sin(phi)"),
+    DBL("drum", "runout_y", runout_y, RANGE(HD_RANGE_LO | HD_RANGE_HI | HD_RANGE_HI_OPEN, 0, 0.1),
+        0.002, "m", "lateral drum excitation e_y = runout_y cos(phi)"),
+
+    DBL("environment", "g", g, POSITIVE, 9.81, "m/s^2", "gravitational acceleration"),
+
+    INT("numerics", "N_u", N_u, CLOSED(1, 64), 8, "longitudinal assumed modes per section"),
+    INT("numerics", "N_y", N_y, CLOSED(1, 64), 8, "lateral assumed modes per section"),
+    DBL("numerics", "h", h, RANGE(HD_RANGE_LO | HD_RANGE_LO_OPEN | HD_RANGE_HI, 0, 0.05), 2e-3,
+        "s", "time step of the generalized-alpha integrator"),
+    DBL("numerics", "rho_inf", rho_inf, CLOSED(0, 1), 0.8, "-",
+        "spectral radius at infinity (1: no numerical damping, 0: the most)"),
+    DBL("numerics", "newton_tol", newton_tol,
+        RANGE(HD_RANGE_LO | HD_RANGE_LO_OPEN | HD_RANGE_HI, 0, 1e-3), 1e-10, "-",
+        "relative tolerance on the Newton update"),
+    INT("numerics", "newton_max_iter", newton_max_iter, CLOSED(1, 100), 12,
+        "Newton iterations per step before the step fails"),
+    {.group = "numerics", .name = "reuse_jacobian", .type = HD_KEY_BOOL,
+     .offset = offsetof(hd_scenario, reuse_jacobian), CLOSED(0, 1), .def = 1, .unit = "-",
+     .doc = "keep the LU factors across Newton iterations and steps, refactor when "
+            "convergence slows"},
+
+    DBL("output", "rate", output_rate, POSITIVE, 100, "Hz",
+        "samples per second of the time series; <= 1 / numerics.h"),
+    INT("output", "points", output_points, CLOSED(2, 1000), 21,
+        "points per rope section on the output grid"),
+    DBL("output", "field_rate", field_rate, POSITIVE, 10, "Hz",
+        "samples per second of the rope fields; <= output.rate"),
+};
+
+const hd_scenario_key *hd_scenario_keys(size_t *count)
+{
+    if (count)
+        *count = sizeof keys / sizeof keys[0];
+    return keys;
+}
+
+const hd_scenario_key *hd_scenario_key_find(const char *group, const char *name)
+{
+    for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++)
+        if (strcmp(keys[i].group, group) == 0 && strcmp(keys[i].name, name) == 0)
+            return &keys[i];
+    return NULL;
+}
+
+/* memcpy rather than casts: the table only knows byte offsets into the struct. */
+double hd_scenario_key_get(const hd_scenario *sc, const hd_scenario_key *key)
+{
+    const char *field = (const char *)sc + key->offset;
+    if (key->type == HD_KEY_DOUBLE) {
+        double x;
+        memcpy(&x, field, sizeof x);
+        return x;
+    }
+    int i;
+    memcpy(&i, field, sizeof i);
+    return i;
+}
+
+void hd_scenario_key_put(hd_scenario *sc, const hd_scenario_key *key, double value)
+{
+    char *field = (char *)sc + key->offset;
+    if (key->type == HD_KEY_DOUBLE) {
+        memcpy(field, &value, sizeof value);
+        return;
+    }
+    /* converting an out-of-range double to int is undefined: store 0 instead, which every
+     * int key's check either accepts or reports */
+    int i = (value >= INT_MIN && value <= INT_MAX) ? (int)value : 0;
+    memcpy(field, &i, sizeof i);
+}
+
+static size_t count_names(const hd_scenario_key *key)
+{
+    size_t n = 0;
+    while (key->names && key->names[n])
+        n++;
+    return n;
+}
+
+static int in_range(const hd_scenario_key *key, double x)
+{
+    unsigned r = key->range;
+    if (r & HD_RANGE_LO) {
+        if ((r & HD_RANGE_LO_OPEN) ? !(x > key->lo) : !(x >= key->lo))
+            return 0;
+    }
+    if (r & HD_RANGE_HI) {
+        if ((r & HD_RANGE_HI_OPEN) ? !(x < key->hi) : !(x <= key->hi))
+            return 0;
+    }
+    return 1;
+}
+
+static int value_ok(const hd_scenario_key *key, double x)
+{
+    if (!isfinite(x))
+        return 0;
+    if (key->type != HD_KEY_DOUBLE && (x != floor(x) || x < INT_MIN || x > INT_MAX))
+        return 0;
+    if (key->type == HD_KEY_BOOL && x != 0 && x != 1)
+        return 0;
+    if (key->type == HD_KEY_ENUM && !(x >= 0 && x < (double)count_names(key)))
+        return 0;
+    return in_range(key, x);
+}
+
+/* Appends printf-style text to the NUL-terminated string in buf. */
+static void append(char *buf, size_t size, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
+static void append(char *buf, size_t size, const char *fmt, ...)
+{
+    size_t len = strlen(buf);
+    if (len + 1 >= size)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf + len, size - len, fmt, ap);
+    va_end(ap);
+}
+
+static void append_range(const hd_scenario_key *key, char *buf, size_t size)
+{
+    unsigned r = key->range;
+    int lo = (r & HD_RANGE_LO) != 0, hi = (r & HD_RANGE_HI) != 0;
+    if (lo && hi && key->type == HD_KEY_INT)
+        append(buf, size, " in %g..%g", key->lo, key->hi);
+    else if (lo && hi)
+        append(buf, size, " in %c%g, %g%c", (r & HD_RANGE_LO_OPEN) ? '(' : '[', key->lo,
+               key->hi, (r & HD_RANGE_HI_OPEN) ? ')' : ']');
+    else if (lo)
+        append(buf, size, " %s %g", (r & HD_RANGE_LO_OPEN) ? ">" : ">=", key->lo);
+    else if (hi)
+        append(buf, size, " %s %g", (r & HD_RANGE_HI_OPEN) ? "<" : "<=", key->hi);
+}
+
+void hd_scenario_key_expected(const hd_scenario_key *key, char *buf, size_t size)
+{
+    if (size == 0)
+        return;
+    buf[0] = '\0';
+    switch (key->type) {
+    case HD_KEY_DOUBLE:
+    case HD_KEY_INT:
+        append(buf, size, "%s", key->type == HD_KEY_INT ? "an integer" : "a number");
+        append_range(key, buf, size);
+        break;
+    case HD_KEY_BOOL:
+        append(buf, size, "true or false");
+        break;
+    case HD_KEY_ENUM: {
+        size_t n = count_names(key);
+        if (n > 2)
+            append(buf, size, "one of ");
+        for (size_t i = 0; i < n; i++)
+            append(buf, size, "%s\"%s\"", i == 0 ? "" : (n == 2 ? " or " : ", "), key->names[i]);
+        break;
+    }
+    }
+}
+
+hd_status hd_scenario_key_check(const hd_scenario_key *key, double value, const char *origin,
+                                hd_error *err)
+{
+    if (value_ok(key, value))
+        return HD_OK;
+    char expected[256], got[64];
+    hd_scenario_key_expected(key, expected, sizeof expected);
+    hd_scenario_format_number(got, sizeof got, value);
+    return hd_error_set(err, HD_EINPUT, "%s%skey \"%s.%s\": expected %s, got %s",
+                        origin ? origin : "", origin ? ": " : "", key->group, key->name,
+                        expected, got);
+}
+
+/* printf and strtod agree on the locale's decimal point, so the round-trip test is done
+ * before it is replaced by JSON's '.'. */
+void hd_scenario_format_number(char *buf, size_t size, double x)
+{
+    /* the NULL test also keeps gcc's -Wformat-truncation quiet under -fsanitize */
+    if (!buf || size == 0)
+        return;
+    if (!isfinite(x)) {
+        snprintf(buf, size, "%s", isnan(x) ? "nan" : (x > 0 ? "inf" : "-inf"));
+        return;
+    }
+    for (int prec = 15; prec <= 17; prec++) {
+        snprintf(buf, size, "%.*g", prec, x);
+        if (strtod(buf, NULL) == x)
+            break;
+    }
+    const char *dp = localeconv()->decimal_point;
+    if (dp && dp[0] && dp[0] != '.' && dp[1] == '\0') {
+        char *c = strchr(buf, dp[0]);
+        if (c)
+            *c = '.';
+    }
+}
+
+void hd_scenario_default(hd_scenario *sc)
+{
+    memset(sc, 0, sizeof *sc);
+    for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++)
+        hd_scenario_key_put(sc, &keys[i], keys[i].def);
+}
+
+/* Checks between keys; each key's own range has been checked before. */
+static hd_status check_consistency(const hd_scenario *sc, hd_error *err)
+{
+    if (!(sc->l1_final < sc->l1_initial))
+        return hd_error_set(err, HD_EINPUT,
+                            "key \"geometry.l1_final\": expected a number < "
+                            "\"geometry.l1_initial\" = %g m (C1 ascends, so its rope "
+                            "shortens), got %g",
+                            sc->l1_initial, sc->l1_final);
+    /* a relative slack so that rate = 1/h exactly is not refused by rounding */
+    if (sc->output_rate * sc->h > 1 + 1e-12)
+        return hd_error_set(err, HD_EINPUT,
+                            "key \"output.rate\": expected a number <= 1 / \"numerics.h\" = "
+                            "%g Hz (at most one sample per time step), got %g",
+                            1 / sc->h, sc->output_rate);
+    if (sc->field_rate > sc->output_rate)
+        return hd_error_set(err, HD_EINPUT,
+                            "key \"output.field_rate\": expected a number <= \"output.rate\" "
+                            "= %g Hz, got %g",
+                            sc->output_rate, sc->field_rate);
+    /* The profile's own message names motion.v_max and says what the travel needs. In the
+     * tensioned variant the pulley load F_T + m_p g is positive by the ranges of F_T, m_p, g. */
+    hd_profile p;
+    return hd_profile_init(&p, sc->l1_initial - sc->l1_final, sc->v_max, sc->a_max, sc->j_max,
+                           err);
+}
+
+hd_status hd_scenario_validate(const hd_scenario *sc, hd_error *err)
+{
+    for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
+        hd_status st = hd_scenario_key_check(&keys[i], hd_scenario_key_get(sc, &keys[i]), NULL,
+                                             err);
+        if (st != HD_OK)
+            return st;
+    }
+    return check_consistency(sc, err);
+}
+
+double hd_scenario_rho_section(const hd_scenario *sc)
+{
+    return sc->rho * sc->n_ropes;
+}
+
+double hd_scenario_EA_section(const hd_scenario *sc)
+{
+    return sc->n_ropes * sc->E * HD_PI * sc->d * sc->d / 4;
+}
+
+double hd_scenario_J_p(const hd_scenario *sc)
+{
+    return sc->J_p > 0 ? sc->J_p : sc->m_p * sc->r_p * sc->r_p / 2;
+}
+
+double hd_scenario_loop_length(const hd_scenario *sc)
+{
+    return sc->l1_initial + sc->l2_initial;
+}

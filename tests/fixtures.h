@@ -1,0 +1,19 @@
+/* fixtures.h - test-only configurations built through the library API: a single hanging
+ * section with a tip body, frozen in time. */
+#ifndef FIXTURES_H
+#define FIXTURES_H
+
+#include "hd_model.h"
+
+/* One lifting section of length l hanging from a fixed top (u = y = 0 at xi = 0), with a
+ * tip body of mass m carried longitudinally and laterally (lateral guide k, damping 0);
+ * tension T(xi) = T_tip + rho g l (1 - xi). */
+typedef struct {
+    double l, rho, EA, m, k, T_tip, g;
+    hd_model model;
+    int body_u, body_y;
+} fx_hanging;
+
+hd_status fx_hanging_build(fx_hanging *fx, int N_u, int N_y, int with_slope, hd_error *err);
+
+#endif
