@@ -80,7 +80,7 @@ int cmd_modes(int argc, char **argv)
         return EXIT_USAGE;
     }
     double T = hd_hoist_trip_time(h);
-    if (at < 0 || at > T) {
+    if (!(at >= 0 && at <= T)) { /* also refuses NaN */
         fprintf(stderr, "hoistdyn modes: --at expects a time within the trip, 0 to %.3f s, got %g\n", T, at);
         hd_hoist_free(h);
         free(h);

@@ -8,14 +8,13 @@ static void hoist_kinematics(const void *ctx, double t, hd_frame *fr)
 {
     const hd_hoist *h = ctx;
     const hd_scenario *sc = &h->sc;
-    double s, v, a;
-    hd_profile_eval(&h->prof, h->frozen ? h->t_frozen : t, &s, &v, &a);
+    double s, v, a, te = h->frozen ? h->t_frozen : t;  /* the time the configuration is of */
+    hd_profile_eval(&h->prof, te, &s, &v, &a);
     if (h->frozen) v = a = 0;
     double l[4];
-    hd_hoist_lengths(h, h->frozen ? h->t_frozen : t, l);
+    hd_hoist_lengths(h, te, l);
     /* lengths change: l1 and l3 shrink with s, l2 and l4 grow */
     const double dir[4] = {-1, 1, -1, 1};
-    double rg = h->rho * sc->g;
     memset(fr, 0, sizeof *fr);
     for (int k = 0; k < 4; k++) {
         int si = h->sec[k];
@@ -24,9 +23,8 @@ static void hoist_kinematics(const void *ctx, double t, hd_frame *fr)
         f->l = l[k];
         f->v = dir[k] * v;
         f->a = dir[k] * a;
-        f->T0 = hd_hoist_static_tension(h, k, t, 0.0);
-        f->T1 = hd_hoist_static_tension(h, k, t, 1.0) - f->T0;
-        (void)rg;
+        f->T0 = hd_hoist_static_tension(h, k, te, 0.0);
+        f->T1 = hd_hoist_static_tension(h, k, te, 1.0) - f->T0;
     }
     /* bodies in frames following the nominal motion: C1 rises with s, C2 sinks; the pulley
      * does not translate but spins up with the loop (left tangent point moves up at v) */
