@@ -1,0 +1,38 @@
+# Convenience front end: every target installs what it needs first (Debian packages via
+# scripts/install-deps.sh), configures CMake and builds.
+#   make run    the paper's default scenario: out/default/{timeseries,fields}.csv, run.json, response.png
+#   make test   the test suite, then once more under AddressSanitizer + UBSan
+#   make bench  the speed and accuracy benchmark tables
+JOBS ?= 2
+BUILD ?= build
+ASAN_BUILD ?= build-asan
+
+.PHONY: all deps build run test test-asan bench clean
+
+all: build
+
+deps:
+	@bash scripts/install-deps.sh
+
+build: deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DHD_WERROR=ON
+	cmake --build $(BUILD) -j$(JOBS)
+
+run: build
+	./$(BUILD)/cli/hoistdyn run --out out/default
+	@if command -v gnuplot >/dev/null; then gnuplot -e "dir='out/default'" scripts/plot_run.gp && echo "plot: out/default/response.png"; fi
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure
+	$(MAKE) test-asan
+
+test-asan: deps
+	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHD_WERROR=ON -DHD_SANITIZE=ON
+	cmake --build $(ASAN_BUILD) -j$(JOBS)
+	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure
+
+bench: build
+	./$(BUILD)/benchmarks/bench_trip
+
+clean:
+	rm -rf $(BUILD) $(ASAN_BUILD)

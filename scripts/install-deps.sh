@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs the Debian packages hoistdyn needs. Idempotent: packages already present are not
+# touched, and apt-get runs only when something is missing. Needs root (or sudo).
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config   # toolchain
+  libsuitesparse-dev                 # KLU sparse LU
+  liblapack-dev libopenblas-dev      # modal analysis (dsygv, dgeqrf)
+  libcjson-dev                       # scenario files
+  gnuplot-nox                        # plots of a run (optional at run time)
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -q
+"${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
