@@ -28,7 +28,7 @@ typedef struct {
 } hd_integrator_params;
 
 typedef struct {
-    long steps, newton_iterations, factorizations, refactorizations, retries;
+    long steps, newton_iterations, retries;  /* LU counts: hd_linsolve */
     double max_constraint_residual;   /* max |G q - g| over all accepted steps [m] */
     double max_residual;              /* max unscaled residual at acceptance [N] */
 } hd_integrator_stats;
