@@ -32,7 +32,14 @@ find_library(BTF_LIBRARY btf REQUIRED)
 find_library(SSCONFIG_LIBRARY suitesparseconfig REQUIRED)
 find_package(LAPACK REQUIRED)
 
+include(GNUInstallDirs)
+set(HD_PLUGIN_BUILD_DIR ${CMAKE_BINARY_DIR}/plugins)
+set(HD_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_FULL_LIBDIR}/hoistdyn)
+
 add_subdirectory(core)
+add_subdirectory(backends)
+add_subdirectory(ode_plugin)
+add_subdirectory(analysis)
 add_subdirectory(cli)
 
 enable_testing()

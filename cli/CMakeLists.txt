@@ -1,2 +1,2 @@
-add_executable(hoistdyn main.c cli_common.c cmd_run.c cmd_modes.c)
-target_link_libraries(hoistdyn hoistdyn_core)
+add_executable(hoistdyn main.c cli_common.c cmd_run.c cmd_modes.c cmd_backends.c)
+target_link_libraries(hoistdyn hoistdyn_core hoistdyn_backends)

@@ -1,6 +1,7 @@
 #include "cli_common.h"
 
 #include <errno.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -35,6 +36,39 @@ int scenario_args_load(const scenario_args *a, hd_scenario *sc)
         return EXIT_USAGE;
     }
     return EXIT_OK;
+}
+
+void backend_args_default(backend_args *b)
+{
+    b->backend = "native";
+    b->coupling_tol = 1e-9;
+    b->coupling_iter = 30;
+}
+
+int backend_args_option(backend_args *b, int opt, const char *arg)
+{
+    char *end;
+    switch (opt) {
+    case 'b': b->backend = arg; return 1;
+    case 'G': b->coupling_tol = 0; return 1;
+    case 'T':
+        b->coupling_tol = strtod(arg, &end);
+        if (end == arg || *end || !(b->coupling_tol > 0 && b->coupling_tol < 1e-2)) {
+            fprintf(stderr, "hoistdyn: --coupling-tol expects a number in (0, 0.01) m, got '%s'\n", arg);
+            return -1;
+        }
+        return 1;
+    case 'I': {
+        long v = strtol(arg, &end, 10);
+        if (end == arg || *end || v < 1 || v > 1000) {
+            fprintf(stderr, "hoistdyn: --coupling-iter expects a whole number from 1 to 1000, got '%s'\n", arg);
+            return -1;
+        }
+        b->coupling_iter = (int)v;
+        return 1;
+    }
+    default: return 0;
+    }
 }
 
 int atomic_open(atomic_file *af, const char *dir, const char *name)

@@ -24,6 +24,28 @@ int scenario_args_add_set(scenario_args *a, const char *assignment);
  * returns EXIT_USAGE on bad input, EXIT_OK otherwise. */
 int scenario_args_load(const scenario_args *a, hd_scenario *sc);
 
+/* --backend and the coupling options, shared by run and compare. */
+typedef struct {
+    const char *backend;      /* "native" unless given */
+    double coupling_tol;      /* [m]; 0 = staggered */
+    int coupling_iter;
+} backend_args;
+
+void backend_args_default(backend_args *b);
+/* Handles the option letters 'b' (--backend), 'T' (--coupling-tol), 'I' (--coupling-iter),
+ * 'G' (--staggered). Returns 1 when handled, 0 when not one of them, -1 on a bad value. */
+int backend_args_option(backend_args *b, int opt, const char *arg);
+#define BACKEND_OPTIONS                                                      \
+    {"backend", required_argument, NULL, 'b'},                               \
+        {"coupling-tol", required_argument, NULL, 'T'},                      \
+        {"coupling-iter", required_argument, NULL, 'I'}, {"staggered", no_argument, NULL, 'G'}
+#define BACKEND_USAGE                                                                          \
+    "  -b, --backend NAME     rigid bodies in: native (monolithic DAE, default), native-cosim,\n" \
+    "                         or a plugin such as ode (see hoistdyn backends)\n"                  \
+    "      --coupling-tol X   co-simulation interface tolerance in m (default 1e-9)\n"           \
+    "      --coupling-iter N  co-simulation iterations per step at most (default 30)\n"          \
+    "      --staggered        co-simulate without iterating (one pass per step)\n"
+
 /* An output file written under a temporary name and renamed into place on commit, so that
  * readers never see a half-written file. */
 typedef struct {

@@ -8,6 +8,7 @@
 
 #include "cli_common.h"
 #include "commands.h"
+#include "hd_registry.h"
 #include "hd_run.h"
 
 static void usage(FILE *f)
@@ -18,6 +19,7 @@ static void usage(FILE *f)
             "timeseries.csv, fields.csv and run.json into the output folder.\n\n"
             "  -o, --out DIR          output folder (default: out)\n"
             "  -s, --set KEY=VALUE    override one scenario value, e.g. --set pulley.F_T=2e5\n"
+            BACKEND_USAGE
             "      --print-scenario   print the effective scenario as JSON and exit\n"
             "      --no-fields        skip the rope fields (fields.csv)\n"
             "  -q, --quiet            no summary on stdout\n"
@@ -98,7 +100,7 @@ static cJSON *run_record(const hd_hoist *h, const hd_run_result *r, int fields)
 {
     cJSON *o = cJSON_CreateObject();
     cJSON_AddStringToObject(o, "hoistdyn_version", HD_VERSION);
-    cJSON_AddStringToObject(o, "backend", "native");
+    cJSON_AddStringToObject(o, "backend", r->backend);
     char *sj = hd_scenario_to_json(&h->sc);
     cJSON_AddItemToObject(o, "scenario", sj ? cJSON_Parse(sj) : cJSON_CreateNull());
     free(sj);
@@ -165,8 +167,12 @@ static int write_outputs(const char *dir, const hd_hoist *h, const hd_run_result
 
 static void print_summary(const hd_hoist *h, const hd_run_result *r, const char *dir)
 {
-    printf("hoistdyn %s: %s system, backend native, N_u = %d, N_y = %d, h = %.3g s\n", HD_VERSION,
-           h->tensioned ? "tensioned" : "traditional", h->sc.N_u, h->sc.N_y, r->h);
+    printf("hoistdyn %s: %s system, backend %s, N_u = %d, N_y = %d, h = %.3g s\n", HD_VERSION,
+           h->tensioned ? "tensioned" : "traditional", r->backend, h->sc.N_u, h->sc.N_y, r->h);
+    if (strcmp(r->backend, "native"))
+        printf("  co-simulation: %.2f iterations per step (at most %ld), interface residual below %.2g m\n",
+               (double)r->cosim.iterations / (r->cosim.steps ? r->cosim.steps : 1), r->cosim.max_iterations_in_step,
+               r->cosim.max_interface_residual);
     printf("  trip %.2f s simulated to %.2f s in %.3f s wall (%.0f x real time)\n",
            hd_hoist_trip_time(h), r->t_end, r->wall_s, r->t_end / r->wall_s);
     printf("  %ld steps, %ld Newton iterations, %ld factorizations + %ld refactorizations, %ld retries\n",
@@ -188,11 +194,16 @@ int cmd_run(int argc, char **argv)
         {"out", required_argument, NULL, 'o'},   {"set", required_argument, NULL, 's'},
         {"print-scenario", no_argument, NULL, 'P'}, {"no-fields", no_argument, NULL, 'F'},
         {"quiet", no_argument, NULL, 'q'},       {"help", no_argument, NULL, 'h'},
-        {NULL, 0, NULL, 0}};
+        BACKEND_OPTIONS,                         {NULL, 0, NULL, 0}};
+    backend_args ba;
+    backend_args_default(&ba);
     scenario_args sa = {0};
     const char *out = "out";
     int print_only = 0, fields = 1, quiet = 0, c;
-    while ((c = getopt_long(argc, argv, "o:s:qh", opts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "o:s:qhb:", opts, NULL)) != -1) {
+        int b = backend_args_option(&ba, c, optarg);
+        if (b < 0) return EXIT_USAGE;
+        if (b > 0) continue;
         switch (c) {
         case 'o': out = optarg; break;
         case 's':
@@ -227,11 +238,21 @@ int cmd_run(int argc, char **argv)
         free(h);
         return err.status == HD_EINPUT ? EXIT_USAGE : EXIT_FAILED;
     }
+    hd_backend_ref br;
+    if (hd_backend_load(ba.backend, &br, &err) != HD_OK) {
+        fprintf(stderr, "hoistdyn: %s\n", err.msg);
+        hd_hoist_free(h);
+        free(h);
+        return EXIT_USAGE;
+    }
     hd_run_result res;
-    hd_status st = hd_run_trip(h, fields, progress_line, NULL, &res, &err);
+    hd_cosim_params cp = {ba.coupling_tol, ba.coupling_iter};
+    hd_status st = br.api ? hd_run_trip_cosim(&sc, br.api, &cp, fields, 0, progress_line, NULL, &res, &err)
+                          : hd_run_trip(h, fields, progress_line, NULL, &res, &err);
     progress_done();
     if (st != HD_OK) {
         fprintf(stderr, "hoistdyn: simulation failed: %s\n", err.msg);
+        hd_backend_unload(&br);
         hd_hoist_free(h);
         free(h);
         return EXIT_FAILED;
@@ -239,6 +260,7 @@ int cmd_run(int argc, char **argv)
     rc = write_outputs(out, h, &res, fields) ? EXIT_FAILED : EXIT_OK;
     if (rc == EXIT_OK && !quiet) print_summary(h, &res, out);
     hd_run_result_free(&res);
+    hd_backend_unload(&br);
     hd_hoist_free(h);
     free(h);
     return rc;

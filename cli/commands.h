@@ -4,5 +4,6 @@
 
 int cmd_run(int argc, char **argv);
 int cmd_modes(int argc, char **argv);
+int cmd_backends(int argc, char **argv);
 
 #endif

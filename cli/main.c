@@ -13,7 +13,8 @@ static void usage(FILE *f)
             "axially moving continua (assumed modes), bodies and constraints solved as one DAE.\n\n"
             "Commands:\n"
             "  run      simulate a trip and write time series, rope fields and a run record\n"
-            "  modes    natural frequencies of the configuration frozen at one time\n\n"
+            "  modes    natural frequencies of the configuration frozen at one time\n"
+            "  backends the rigid-body backends available (native, native-cosim, plugins)\n\n"
             "  hoistdyn COMMAND --help   options of a command\n"
             "  hoistdyn --version        version\n");
 }
@@ -35,6 +36,7 @@ int main(int argc, char **argv)
     }
     if (!strcmp(cmd, "run")) return cmd_run(argc - 1, argv + 1);
     if (!strcmp(cmd, "modes")) return cmd_modes(argc - 1, argv + 1);
-    fprintf(stderr, "hoistdyn: unknown command '%s' (commands: run, modes; see hoistdyn --help)\n", cmd);
+    if (!strcmp(cmd, "backends")) return cmd_backends(argc - 1, argv + 1);
+    fprintf(stderr, "hoistdyn: unknown command '%s' (commands: run, modes, backends; see hoistdyn --help)\n", cmd);
     return EXIT_USAGE;
 }

@@ -13,6 +13,7 @@ add_library(hoistdyn_core STATIC
   hd_hoist.c
   hd_observe.c
   hd_run.c
+  hd_cosim.c
 )
 target_include_directories(hoistdyn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${CMAKE_SOURCE_DIR}/backends ${KLU_INCLUDE_DIR})

@@ -26,24 +26,24 @@ static void hoist_kinematics(const void *ctx, double t, hd_frame *fr)
         f->T0 = hd_hoist_static_tension(h, k, te, 0.0);
         f->T1 = hd_hoist_static_tension(h, k, te, 1.0) - f->T0;
     }
-    /* bodies in frames following the nominal motion: C1 rises with s, C2 sinks; the pulley
-     * does not translate but spins up with the loop (left tangent point moves up at v) */
-    double m1 = sc->m_c1, m2 = sc->m_c2;
-    if (!h->tensioned) { /* traditional: compensating rope lumped onto the cars */
-        m1 += h->rho * l[1];
-        m2 += h->rho * l[2];
-    }
-    const int *b = h->body;
-    fr->body_m[b[HD_B_UC1]] = m1;
-    fr->body_f[b[HD_B_UC1]] = -m1 * a;
-    fr->body_m[b[HD_B_YC1]] = m1;
-    fr->body_m[b[HD_B_UC2]] = m2;
-    fr->body_f[b[HD_B_UC2]] = m2 * a;
-    fr->body_m[b[HD_B_YC2]] = m2;
-    if (h->tensioned) {
-        fr->body_m[b[HD_B_UP]] = sc->m_p;
-        fr->body_m[b[HD_B_TH]] = h->J_p;
-        fr->body_f[b[HD_B_TH]] = h->J_p * a / sc->r_p;  /* -J alpha_nom, alpha_nom = -a / r_p */
+    double mass[HD_B_COUNT], load[HD_B_COUNT];
+    static const double zero[HD_B_COUNT];
+    if (h->external) {
+        /* body ends follow the co-simulated bodies */
+        for (int k = 0; k < HD_C_COUNT; k++) {
+            if (h->con[k] < 0) continue;
+            double g = 0;
+            for (int i = 0; i < 2; i++)
+                if (h->con_body[k][i] >= 0) g -= h->con_coef[k][i] * h->ext_pos[h->con_body[k][i]];
+            fr->g[h->con[k]] = g;
+        }
+    } else {
+        hd_hoist_body_loads(h, te, zero, zero, mass, load);
+        for (int k = 0; k < HD_B_COUNT; k++)
+            if (h->body[k] >= 0) {
+                fr->body_m[h->body[k]] = mass[k];
+                fr->body_f[h->body[k]] = load[k]; /* springs and dampers are in the model */
+            }
     }
     /* drum runout: e_u = A_u sin(phi), e_y = A_y cos(phi), phi = s / R_d */
     if (h->frozen) return;
@@ -56,6 +56,39 @@ static void hoist_kinematics(const void *ctx, double t, hd_frame *fr)
         fr->g_dd[cu] = sc->runout_u * (cs * al - sn * w * w);
         fr->g[cy] = sc->runout_y * cs;
         fr->g_dd[cy] = sc->runout_y * (-sn * al - cs * w * w);
+    }
+}
+
+void hd_hoist_body_loads(const hd_hoist *h, double t, const double *pos, const double *vel,
+                         double *mass, double *load)
+{
+    const hd_scenario *sc = &h->sc;
+    double s, v, a, l[4];
+    hd_profile_eval(&h->prof, h->frozen ? h->t_frozen : t, &s, &v, &a);
+    if (h->frozen) a = 0;
+    hd_hoist_lengths(h, h->frozen ? h->t_frozen : t, l);
+    double m1 = sc->m_c1, m2 = sc->m_c2;
+    if (!h->tensioned) { /* traditional: compensating rope lumped onto the cars */
+        m1 += h->rho * l[1];
+        m2 += h->rho * l[2];
+    }
+    /* frames follow the nominal motion: C1 rises with s, C2 sinks; the pulley does not
+     * translate but spins up with the loop (alpha_nom = -a / r_p) */
+    mass[HD_B_UC1] = m1, load[HD_B_UC1] = -m1 * a;
+    mass[HD_B_UC2] = m2, load[HD_B_UC2] = m2 * a;
+    mass[HD_B_YC1] = m1, load[HD_B_YC1] = -sc->k_c * pos[HD_B_YC1] - sc->c_c * vel[HD_B_YC1];
+    mass[HD_B_YC2] = m2, load[HD_B_YC2] = -sc->k_c * pos[HD_B_YC2] - sc->c_c * vel[HD_B_YC2];
+    mass[HD_B_UP] = sc->m_p, load[HD_B_UP] = h->tensioned ? -sc->c_p * vel[HD_B_UP] : 0;
+    mass[HD_B_TH] = h->J_p, load[HD_B_TH] = h->tensioned ? h->J_p * a / sc->r_p : 0;
+}
+
+void hd_hoist_rope_forces(const hd_hoist *h, const double *lambda, double *force)
+{
+    for (int b = 0; b < HD_B_COUNT; b++) force[b] = 0;
+    for (int k = 0; k < HD_C_COUNT; k++) {
+        if (h->con[k] < 0) continue;
+        for (int i = 0; i < 2; i++)
+            if (h->con_body[k][i] >= 0) force[h->con_body[k][i]] += h->con_coef[k][i] * lambda[h->con[k]];
     }
 }
 
@@ -134,13 +167,33 @@ static int add_con(hd_hoist *h, int slot, const char *name, int sec_slot, hd_fie
 {
     int bodies[2] = {h->body[b0 < 0 ? 0 : b0], h->body[b1 < 0 ? 0 : b1]};
     double coef[2] = {c0, c1};
-    h->con[slot] = hd_model_add_constraint(&h->model, name, h->sec[sec_slot], f, end, nb, bodies, coef);
+    h->con_body[slot][0] = nb > 0 ? b0 : -1, h->con_coef[slot][0] = c0;
+    h->con_body[slot][1] = nb > 1 ? b1 : -1, h->con_coef[slot][1] = c1;
+    h->con[slot] = hd_model_add_constraint(&h->model, name, h->sec[sec_slot], f, end,
+                                           h->external ? 0 : nb, bodies, coef);
     return h->con[slot];
 }
 
+static hd_status build(hd_hoist *h, const hd_scenario *sc, int with_slope, const double *ext_pos,
+                       hd_error *err);
+
 hd_status hd_hoist_build(hd_hoist *h, const hd_scenario *sc, int with_slope, hd_error *err)
 {
+    return build(h, sc, with_slope, NULL, err);
+}
+
+hd_status hd_hoist_build_external(hd_hoist *h, const hd_scenario *sc, int with_slope,
+                                  const double *ext_pos, hd_error *err)
+{
+    return build(h, sc, with_slope, ext_pos, err);
+}
+
+static hd_status build(hd_hoist *h, const hd_scenario *sc, int with_slope, const double *ext_pos,
+                       hd_error *err)
+{
     memset(h, 0, sizeof *h);
+    h->external = ext_pos != NULL;
+    h->ext_pos = ext_pos;
     hd_status st = hd_scenario_validate(sc, err);
     if (st != HD_OK) return st;
     h->sc = *sc;
@@ -165,15 +218,13 @@ hd_status hd_hoist_build(hd_hoist *h, const hd_scenario *sc, int with_slope, hd_
                                          lifting ? HD_BASIS_DRIVEN_FREE : HD_BASIS_PINNED_FREE, sc->N_u,
                                          sc->N_y, with_slope, h->rho, h->EA, sc->c_u, sc->c_y);
     }
-    /* native backend: the bodies live in the same DAE as the ropes */
-    h->body[HD_B_UC1] = hd_model_add_body(m, "C1_U", 0, 0);
-    h->body[HD_B_YC1] = hd_model_add_body(m, "C1_Y", sc->c_c, sc->k_c);
-    h->body[HD_B_UC2] = hd_model_add_body(m, "C2_U", 0, 0);
-    h->body[HD_B_YC2] = hd_model_add_body(m, "C2_Y", sc->c_c, sc->k_c);
-    if (h->tensioned) {
-        h->body[HD_B_UP] = hd_model_add_body(m, "P_U", sc->c_p, 0);
-        h->body[HD_B_TH] = hd_model_add_body(m, "P_theta", 0, 0);
-    }
+    /* native backend: the bodies live in the same DAE as the ropes (with external bodies
+     * the slots are still named, for the constraint table, but not part of the model) */
+    const char *bnames[HD_B_COUNT] = {"C1_U", "C1_Y", "C2_U", "C2_Y", "P_U", "P_theta"};
+    const double bc[HD_B_COUNT] = {0, sc->c_c, 0, sc->c_c, sc->c_p, 0};
+    const double bk[HD_B_COUNT] = {0, sc->k_c, 0, sc->k_c, 0, 0};
+    for (int k = 0; k < (h->tensioned ? HD_B_COUNT : HD_B_UP); k++)
+        h->body[k] = h->external ? k : hd_model_add_body(m, bnames[k], bc[k], bk[k]);
     double r = sc->r_p;
     add_con(h, HD_C_DRUM_U1, "drum_u1", HD_S1, HD_FIELD_U, 0, 0, -1, 0, -1, 0);
     add_con(h, HD_C_DRUM_U4, "drum_u4", HD_S4, HD_FIELD_U, 0, 0, -1, 0, -1, 0);

@@ -35,12 +35,30 @@ typedef struct {
     int con[HD_C_COUNT];              /* model constraint index per slot, -1 if absent */
     int frozen;                       /* 1: lengths frozen at t_frozen, v = a = 0 */
     double t_frozen;
+    /* Bodies outside the DAE (co-simulation): the ropes' body ends follow ext_pos, the body
+     * displacements per slot, which the co-simulation sets before each rope step. */
+    int external;
+    const double *ext_pos;
+    int con_body[HD_C_COUNT][2];      /* body slots of each constraint (-1: none) */
+    double con_coef[HD_C_COUNT][2];   /* their coefficients: value + sum coef U_slot = g */
     hd_model model;
 } hd_hoist;
+
+/* The non-rope loads on the bodies (per slot) at t with body state pos/vel: the fictitious
+ * force of the moving frame -m a_nominal (or -J alpha_nominal), and the guides' and the
+ * damping cylinder's spring and damper forces. mass[] gets the mass or inertia. */
+void hd_hoist_body_loads(const hd_hoist *h, double t, const double *pos, const double *vel,
+                         double *mass, double *load);
+
+/* Rope forces on the bodies (per slot) from the multipliers of the rope constraints. */
+void hd_hoist_rope_forces(const hd_hoist *h, const double *lambda, double *force);
 
 /* Builds the model. with_slope = 1 is the default basis (hd_basis.h). The hoist must not move
  * in memory afterwards (the model's kinematics points to it). */
 hd_status hd_hoist_build(hd_hoist *h, const hd_scenario *sc, int with_slope, hd_error *err);
+/* The ropes alone, their body ends prescribed by ext_pos[HD_B_COUNT] (co-simulation). */
+hd_status hd_hoist_build_external(hd_hoist *h, const hd_scenario *sc, int with_slope,
+                                  const double *ext_pos, hd_error *err);
 void hd_hoist_free(hd_hoist *h);
 
 /* Trip time and simulated end time (trip + motion.t_after). */

@@ -265,3 +265,38 @@ hd_status hd_integrator_advance(hd_integrator *it, double h, hd_error *err)
     if (!err) err = &local;
     return advance(it, h, 0, err);
 }
+
+hd_status hd_integrator_snapshot_alloc(const hd_integrator *it, hd_integrator_snapshot *s)
+{
+    s->t = 0;
+    s->mem = malloc((4 * (size_t)it->m->n_q + (size_t)it->m->n_con) * sizeof(double));
+    return s->mem ? HD_OK : HD_ESYSTEM;
+}
+
+void hd_integrator_save(const hd_integrator *it, hd_integrator_snapshot *s)
+{
+    size_t nq = (size_t)it->m->n_q, b = nq * sizeof(double);
+    s->t = it->t;
+    memcpy(s->mem, it->q, b);
+    memcpy(s->mem + nq, it->qd, b);
+    memcpy(s->mem + 2 * nq, it->qdd, b);
+    memcpy(s->mem + 3 * nq, it->acc, b);
+    memcpy(s->mem + 4 * nq, it->lambda, (size_t)it->m->n_con * sizeof(double));
+}
+
+void hd_integrator_restore(hd_integrator *it, const hd_integrator_snapshot *s)
+{
+    size_t nq = (size_t)it->m->n_q, b = nq * sizeof(double);
+    it->t = s->t;
+    memcpy(it->q, s->mem, b);
+    memcpy(it->qd, s->mem + nq, b);
+    memcpy(it->qdd, s->mem + 2 * nq, b);
+    memcpy(it->acc, s->mem + 3 * nq, b);
+    memcpy(it->lambda, s->mem + 4 * nq, (size_t)it->m->n_con * sizeof(double));
+}
+
+void hd_integrator_snapshot_free(hd_integrator_snapshot *s)
+{
+    free(s->mem);
+    s->mem = NULL;
+}

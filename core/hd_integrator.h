@@ -61,6 +61,17 @@ void hd_integrator_free(hd_integrator *it);
 hd_status hd_integrator_start(hd_integrator *it, double t0, const double *q0, const double *qd0,
                               hd_error *err);
 
+/* A copy of the accepted state (for co-simulation iterations that redo a step). */
+typedef struct {
+    double t;
+    double *mem;
+} hd_integrator_snapshot;
+
+hd_status hd_integrator_snapshot_alloc(const hd_integrator *it, hd_integrator_snapshot *s);
+void hd_integrator_save(const hd_integrator *it, hd_integrator_snapshot *s);
+void hd_integrator_restore(hd_integrator *it, const hd_integrator_snapshot *s);
+void hd_integrator_snapshot_free(hd_integrator_snapshot *s);
+
 /* Advances from t to t + h (retrying with smaller steps on failure). */
 hd_status hd_integrator_advance(hd_integrator *it, double h, hd_error *err);
 

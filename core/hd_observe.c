@@ -65,8 +65,18 @@ static double end_tension(const hd_hoist *h, const hd_integrator *it, int slot, 
     return c->end ? T + lam : T - lam;
 }
 
-void hd_observe_sample(const hd_hoist *h, const hd_integrator *it, const hd_channels *ch,
-                       double *row)
+void hd_observe_bodies_native(const hd_hoist *h, const hd_integrator *it, hd_body_values *bv)
+{
+    memset(bv, 0, sizeof *bv);
+    for (int k = 0; k < HD_B_COUNT; k++) {
+        if (h->body[k] < 0) continue;
+        int d = hd_model_body_dof(&h->model, h->body[k]);
+        bv->pos[k] = it->q[d], bv->vel[k] = it->qd[d], bv->acc[k] = it->qdd[d];
+    }
+}
+
+void hd_observe_sample(const hd_hoist *h, const hd_integrator *it, const hd_body_values *bv,
+                       const hd_channels *ch, double *row)
 {
     const hd_model *m = &h->model;
     double v[CH_COUNT] = {0}, st[HD_B_COUNT], l[4], s, vel, acc;
@@ -83,15 +93,14 @@ void hd_observe_sample(const hd_hoist *h, const hd_integrator *it, const hd_chan
     static const int bodies[8] = {HD_B_UC1, HD_B_YC1, HD_B_UC2, HD_B_YC2, HD_B_UP, HD_B_TH};
     static const int first[8] = {CH_C1_U, CH_C1_Y, CH_C2_U, CH_C2_Y, CH_P_U, CH_P_TH};
     for (int k = 0; k < (h->tensioned ? 6 : 4); k++) {
-        int d = hd_model_body_dof(m, h->body[bodies[k]]), c = first[k];
-        int lateral = bodies[k] == HD_B_YC1 || bodies[k] == HD_B_YC2;
-        if (lateral) {
-            v[c] = it->q[d], v[c + 1] = it->qd[d];
-        } else if (bodies[k] == HD_B_TH) {
-            v[c] = it->q[d], v[c + 1] = st[HD_B_TH], v[c + 2] = it->qd[d];
+        int b = bodies[k], c = first[k];
+        double p = bv->pos[b];
+        if (b == HD_B_YC1 || b == HD_B_YC2) {
+            v[c] = p, v[c + 1] = bv->vel[b];
+        } else if (b == HD_B_TH) {
+            v[c] = p, v[c + 1] = st[HD_B_TH], v[c + 2] = bv->vel[b];
         } else {
-            v[c] = it->q[d], v[c + 1] = st[bodies[k]], v[c + 2] = it->q[d] + st[bodies[k]];
-            v[c + 3] = it->qd[d], v[c + 4] = it->qdd[d];
+            v[c] = p, v[c + 1] = st[b], v[c + 2] = p + st[b], v[c + 3] = bv->vel[b], v[c + 4] = bv->acc[b];
         }
     }
     v[CH_T_DRUM_L] = end_tension(h, it, HD_S1, HD_C_DRUM_U1);

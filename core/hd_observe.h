@@ -23,9 +23,19 @@ void hd_observe_channels(const hd_hoist *h, hd_channels *ch);
 /* Index of a channel by name, or -1. */
 int hd_observe_find(const hd_channels *ch, const char *name);
 
-/* One row of values in the order of ch. */
-void hd_observe_sample(const hd_hoist *h, const hd_integrator *it, const hd_channels *ch,
-                       double *row);
+/* Displacement, velocity and acceleration of every body slot (HD_B_*), wherever the bodies
+ * are simulated. */
+typedef struct {
+    double pos[HD_B_COUNT], vel[HD_B_COUNT], acc[HD_B_COUNT];
+} hd_body_values;
+
+/* The body values of the monolithic DAE (bodies inside the integrator's coordinates). */
+void hd_observe_bodies_native(const hd_hoist *h, const hd_integrator *it, hd_body_values *bv);
+
+/* One row of values in the order of ch: time and multipliers from the rope integrator it,
+ * bodies from bv. */
+void hd_observe_sample(const hd_hoist *h, const hd_integrator *it, const hd_body_values *bv,
+                       const hd_channels *ch, double *row);
 
 /* Rope fields: for every section present and every grid point xi_j = j / (points - 1), the
  * dynamic longitudinal displacement, the lateral displacement and the dynamic tension

@@ -6,6 +6,7 @@
 
 #include "hd_hoist.h"
 #include "hd_integrator.h"
+#include "hd_cosim.h"
 #include "hd_observe.h"
 
 typedef void (*hd_progress_fn)(void *ctx, double t, double t_end);
@@ -20,8 +21,10 @@ typedef struct {
     double h;               /* step used: the largest <= numerics.h dividing 1 / output.rate */
     double t_end;
     double wall_s;
-    hd_integrator_stats stats;
+    hd_integrator_stats stats;       /* of the rope integrator */
     long factorizations, refactorizations;
+    char backend[32];                /* "native" or the co-simulated backend's name */
+    hd_cosim_stats cosim;            /* co-simulation only */
 } hd_run_result;
 
 /* Runs the hoist. want_fields = 0 skips the rope fields. progress may be NULL. On failure the
@@ -29,6 +32,16 @@ typedef struct {
 hd_status hd_run_trip(const hd_hoist *h, int want_fields, hd_progress_fn progress, void *ctx,
                       hd_run_result *res, hd_error *err);
 void hd_run_result_free(hd_run_result *res);
+
+/* The same trip with the bodies in a backend, coupled by co-simulation (hd_cosim.h). t_end > 0
+ * stops the run early (cross-validation of the first seconds), 0 runs the whole trip. */
+hd_status hd_run_trip_cosim(const hd_scenario *sc, const hd_backend_api *api, const hd_cosim_params *cp,
+                            int want_fields, double t_end, hd_progress_fn progress, void *ctx,
+                            hd_run_result *res, hd_error *err);
+
+/* hd_run_trip with an early end (t_end > 0). */
+hd_status hd_run_trip_until(const hd_hoist *h, int want_fields, double t_end, hd_progress_fn progress,
+                            void *ctx, hd_run_result *res, hd_error *err);
 
 /* The integrator settings of a scenario. */
 void hd_run_integrator_params(const hd_hoist *h, hd_integrator_params *p);

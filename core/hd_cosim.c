@@ -1,0 +1,304 @@
+#include "hd_cosim.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hd_run.h"
+
+/* slot -> engine body and degree of freedom */
+static void map_bodies(hd_cosim *cs, hd_body_desc *desc, const double *mass)
+{
+    const hd_hoist *h = &cs->hoist;
+    cs->n_bodies = h->tensioned ? 3 : 2;
+    desc[0] = (hd_body_desc){"C1", mass[HD_B_UC1], 1.0, HD_DOF_X | HD_DOF_Z};
+    desc[1] = (hd_body_desc){"C2", mass[HD_B_UC2], 1.0, HD_DOF_X | HD_DOF_Z};
+    desc[2] = (hd_body_desc){"pulley", mass[HD_B_UP], mass[HD_B_TH], HD_DOF_Z | HD_DOF_ROT};
+    const int body[HD_B_COUNT] = {0, 0, 1, 1, 2, 2}, dof[HD_B_COUNT] = {1, 0, 1, 0, 1, 2};
+    cs->n_if = 0;
+    for (int k = 0; k < HD_B_COUNT; k++) {
+        cs->slot_body[k] = body[k], cs->slot_dof[k] = dof[k];
+        if (h->body[k] >= 0) cs->if_slot[cs->n_if++] = k;
+    }
+}
+
+static double slot_of_state(const hd_body_state *s, int dof)
+{
+    return dof == 0 ? s->x : dof == 1 ? s->z : s->rot;
+}
+
+static double slot_of_vel(const hd_body_state *s, int dof)
+{
+    return dof == 0 ? s->vx : dof == 1 ? s->vz : s->vrot;
+}
+
+static void read_bodies(const hd_cosim *cs, double *pos, double *vel)
+{
+    hd_body_state st[3];
+    cs->api->get_state(cs->engine, st);
+    for (int i = 0; i < cs->n_if; i++) {
+        int k = cs->if_slot[i];
+        pos[k] = slot_of_state(&st[cs->slot_body[k]], cs->slot_dof[k]);
+        vel[k] = slot_of_vel(&st[cs->slot_body[k]], cs->slot_dof[k]);
+    }
+}
+
+static hd_status static_bodies(const hd_scenario *sc, double *pos, hd_error *err)
+{
+    hd_hoist *h = malloc(sizeof *h);
+    if (!h) return hd_error_set(err, HD_ESYSTEM, "out of memory");
+    hd_integrator it;
+    hd_integrator_params ip;
+    hd_status st = hd_hoist_build(h, sc, 1, err);
+    if (st == HD_OK) {
+        hd_run_integrator_params(h, &ip);
+        if ((st = hd_integrator_init(&it, &h->model, &ip, err)) == HD_OK) {
+            if ((st = hd_integrator_start(&it, 0.0, NULL, NULL, err)) == HD_OK) {
+                hd_body_values bv;
+                hd_observe_bodies_native(h, &it, &bv);
+                memcpy(pos, bv.pos, sizeof bv.pos);
+            }
+            hd_integrator_free(&it);
+        }
+        hd_hoist_free(h);
+    }
+    free(h);
+    return st;
+}
+
+hd_status hd_cosim_init(hd_cosim *cs, const hd_scenario *sc, const hd_backend_api *api,
+                        const hd_cosim_params *p, hd_error *err)
+{
+    memset(cs, 0, sizeof *cs);
+    hd_status st = hd_hoist_build_external(&cs->hoist, sc, 1, cs->ext_pos, err);
+    if (st != HD_OK) return st;
+    cs->api = api;
+    cs->p = *p;
+    if (cs->p.max_iter < 1) cs->p.max_iter = 1;
+    double mass[HD_B_COUNT], load[HD_B_COUNT], zero[HD_B_COUNT] = {0};
+    hd_hoist_body_loads(&cs->hoist, 0, zero, zero, mass, load);
+    hd_body_desc desc[3];
+    map_bodies(cs, desc, mass);
+    char msg[512] = "";
+    cs->engine = api->create(desc, cs->n_bodies, msg, sizeof msg);
+    if (!cs->engine) {
+        hd_hoist_free(&cs->hoist);
+        return hd_error_set(err, HD_ESYSTEM, "backend %s: %s", api->name, msg);
+    }
+    /* start from the static state of the coupled system (the drum's runout at t = 0 displaces
+     * the conveyances laterally): the monolithic model gives it */
+    if ((st = static_bodies(sc, cs->ext_pos, err)) != HD_OK) {
+        hd_cosim_free(cs);
+        return st;
+    }
+    hd_body_state bs[3] = {{0}};
+    for (int i = 0; i < cs->n_if; i++) {
+        int k = cs->if_slot[i];
+        double *f = cs->slot_dof[k] == 0 ? &bs[cs->slot_body[k]].x : cs->slot_dof[k] == 1 ? &bs[cs->slot_body[k]].z
+                                                                                           : &bs[cs->slot_body[k]].rot;
+        *f = cs->bv.pos[k] = cs->ext_pos[k];
+    }
+    api->set_state(cs->engine, bs);
+    cs->engine_snap = malloc(api->state_size(cs->engine));
+    hd_integrator_params ip;
+    hd_run_integrator_params(&cs->hoist, &ip);
+    if (!cs->engine_snap || (st = hd_integrator_init(&cs->it, &cs->hoist.model, &ip, err)) != HD_OK ||
+        (st = hd_integrator_snapshot_alloc(&cs->it, &cs->snap)) != HD_OK ||
+        (st = hd_integrator_start(&cs->it, 0.0, NULL, NULL, err)) != HD_OK) {
+        hd_cosim_free(cs);
+        return st != HD_OK ? st : hd_error_set(err, HD_ESYSTEM, "out of memory");
+    }
+    hd_hoist_rope_forces(&cs->hoist, cs->it.lambda, cs->force);
+    return HD_OK;
+}
+
+void hd_cosim_free(hd_cosim *cs)
+{
+    if (cs->engine) cs->api->destroy(cs->engine);
+    free(cs->engine_snap);
+    hd_integrator_snapshot_free(&cs->snap);
+    hd_integrator_free(&cs->it);
+    hd_hoist_free(&cs->hoist);
+    memset(cs, 0, sizeof *cs);
+}
+
+/* Steps the engine from its saved state with loads = other + w0 F_n + w1 F_new. */
+static hd_status body_step(hd_cosim *cs, double h, const double *other, const double *f_new, double w1,
+                           hd_error *err)
+{
+    double loads[9] = {0};
+    for (int i = 0; i < cs->n_if; i++) {
+        int k = cs->if_slot[i];
+        double f = other[k] + (1 - w1) * cs->force[k] + (f_new ? w1 * f_new[k] : 0);
+        loads[3 * cs->slot_body[k] + cs->slot_dof[k]] = f;
+    }
+    cs->api->restore_state(cs->engine, cs->engine_snap);
+    char msg[512] = "";
+    if (cs->api->step(cs->engine, h, loads, msg, sizeof msg) != 0)
+        return hd_error_set(err, HD_ENUMERIC, "backend %s failed at t = %.6f s: %s", cs->api->name, cs->it.t, msg);
+    return HD_OK;
+}
+
+/* Ropes from the saved state to t + h with the body ends at pos; rope forces into f. */
+static hd_status rope_step(hd_cosim *cs, double h, const double *pos, double *f, hd_error *err)
+{
+    hd_integrator_restore(&cs->it, &cs->snap);
+    for (int k = 0; k < HD_B_COUNT; k++) cs->ext_pos[k] = pos[k];
+    hd_status st = hd_integrator_advance(&cs->it, h, err);
+    if (st == HD_OK) hd_hoist_rope_forces(&cs->hoist, cs->it.lambda, f);
+    return st;
+}
+
+/* interface vector: body displacements, the rotation as the tangent points' displacement */
+static void to_vec(const hd_cosim *cs, const double *pos, double *z)
+{
+    for (int i = 0; i < cs->n_if; i++) {
+        int k = cs->if_slot[i];
+        z[i] = pos[k] * (k == HD_B_TH ? cs->hoist.sc.r_p : 1.0);
+    }
+}
+
+static void from_vec(const hd_cosim *cs, const double *z, double *pos)
+{
+    for (int i = 0; i < cs->n_if; i++) {
+        int k = cs->if_slot[i];
+        pos[k] = z[i] / (k == HD_B_TH ? cs->hoist.sc.r_p : 1.0);
+    }
+}
+
+static void push_column(hd_cosim *cs, const double *dv, const double *dw)
+{
+    int n = cs->n_if;
+    if (cs->n_cols == n) cs->n_cols--; /* drop the oldest */
+    for (int c = cs->n_cols; c > 0; c--) {
+        memcpy(cs->V[c], cs->V[c - 1], sizeof cs->V[c]);
+        memcpy(cs->W[c], cs->W[c - 1], sizeof cs->W[c]);
+    }
+    memcpy(cs->V[0], dv, (size_t)n * sizeof(double));
+    memcpy(cs->W[0], dw, (size_t)n * sizeof(double));
+    cs->n_cols++;
+}
+
+/* IQN-ILS: x_next = xt + W c with c = argmin |V c + r|, by modified Gram-Schmidt on the
+ * columns of V (dependent columns are skipped). Without columns: relaxation 0.3. */
+static void iqn_update(const hd_cosim *cs, const double *x, const double *xt, const double *r, double *x_next)
+{
+    int n = cs->n_if, m = cs->n_cols, keep[HD_COSIM_MAX_IF], nk = 0;
+    double Q[HD_COSIM_MAX_IF][HD_COSIM_MAX_IF], R[HD_COSIM_MAX_IF][HD_COSIM_MAX_IF] = {{0}};
+    for (int c = 0; c < m; c++) {
+        double v[HD_COSIM_MAX_IF], norm0 = 0, norm = 0;
+        for (int i = 0; i < n; i++) v[i] = cs->V[c][i], norm0 += v[i] * v[i];
+        for (int j = 0; j < nk; j++) {
+            double d = 0;
+            for (int i = 0; i < n; i++) d += Q[j][i] * v[i];
+            R[j][nk] = d;
+            for (int i = 0; i < n; i++) v[i] -= d * Q[j][i];
+        }
+        for (int i = 0; i < n; i++) norm += v[i] * v[i];
+        if (norm <= 1e-20 * norm0 || norm == 0) continue;
+        norm = sqrt(norm);
+        R[nk][nk] = norm;
+        for (int i = 0; i < n; i++) Q[nk][i] = v[i] / norm;
+        keep[nk++] = c;
+    }
+    if (nk == 0) {
+        for (int i = 0; i < n; i++) x_next[i] = x[i] + 0.3 * r[i];
+        return;
+    }
+    double b[HD_COSIM_MAX_IF], coef[HD_COSIM_MAX_IF];
+    for (int j = 0; j < nk; j++) {
+        b[j] = 0;
+        for (int i = 0; i < n; i++) b[j] -= Q[j][i] * r[i];
+    }
+    for (int j = nk - 1; j >= 0; j--) {
+        double s = b[j];
+        for (int l = j + 1; l < nk; l++) s -= R[j][l] * coef[l];
+        coef[j] = s / R[j][j];
+    }
+    for (int i = 0; i < n; i++) {
+        x_next[i] = xt[i];
+        for (int j = 0; j < nk; j++) x_next[i] += cs->W[keep[j]][i] * coef[j];
+    }
+}
+
+static double max_abs(const double *x, int n)
+{
+    double m = 0;
+    for (int i = 0; i < n; i++) m = fabs(x[i]) > m || x[i] != x[i] ? fabs(x[i]) : m;
+    return m;
+}
+
+static void accept_bodies(hd_cosim *cs, double h, const double *f_new)
+{
+    double pos[HD_B_COUNT] = {0}, vel[HD_B_COUNT] = {0};
+    read_bodies(cs, pos, vel);
+    for (int k = 0; k < HD_B_COUNT; k++) {
+        cs->bv.acc[k] = (vel[k] - cs->bv.vel[k]) / h;
+        cs->bv.pos[k] = pos[k], cs->bv.vel[k] = vel[k];
+        cs->force[k] = f_new[k];
+    }
+    cs->stats.steps++;
+}
+
+hd_status hd_cosim_advance(hd_cosim *cs, double h, hd_error *err)
+{
+    const hd_hoist *ho = &cs->hoist;
+    double t = cs->it.t, mass[HD_B_COUNT], other[HD_B_COUNT];
+    hd_hoist_body_loads(ho, t + 0.5 * h, cs->bv.pos, cs->bv.vel, mass, other);
+    /* the guides and the cylinder act with the state at t_n; the frame's fictitious force at
+     * mid-step (it is known exactly) */
+    if (!ho->tensioned && cs->api->set_mass) {
+        cs->api->set_mass(cs->engine, 0, mass[HD_B_UC1], 0);
+        cs->api->set_mass(cs->engine, 1, mass[HD_B_UC2], 0);
+    }
+    cs->api->save_state(cs->engine, cs->engine_snap);
+    hd_integrator_save(&cs->it, &cs->snap);
+    double pos[HD_B_COUNT] = {0}, vel[HD_B_COUNT], f_new[HD_B_COUNT];
+    hd_status st = body_step(cs, h, other, NULL, 0, err);
+    if (st != HD_OK) return st;
+    read_bodies(cs, pos, vel);
+    if (cs->p.tol <= 0) { /* staggered: one pass */
+        if ((st = rope_step(cs, h, pos, f_new, err)) != HD_OK) return st;
+        accept_bodies(cs, h, f_new);
+        return HD_OK;
+    }
+    int n = cs->n_if;
+    double x[HD_COSIM_MAX_IF], xt[HD_COSIM_MAX_IF], r[HD_COSIM_MAX_IF], xt_prev[HD_COSIM_MAX_IF],
+        r_prev[HD_COSIM_MAX_IF], res = 0;
+    to_vec(cs, pos, x);
+    for (int k = 0; k < cs->p.max_iter; k++) {
+        from_vec(cs, x, pos);
+        if ((st = rope_step(cs, h, pos, f_new, err)) != HD_OK) return st;
+        if ((st = body_step(cs, h, other, f_new, 0.5, err)) != HD_OK) return st;
+        double pt[HD_B_COUNT] = {0}, vt[HD_B_COUNT];
+        read_bodies(cs, pt, vt);
+        to_vec(cs, pt, xt);
+        for (int i = 0; i < n; i++) r[i] = xt[i] - x[i];
+        res = max_abs(r, n);
+        cs->stats.iterations++;
+        if (k > 0) {
+            double dv[HD_COSIM_MAX_IF], dw[HD_COSIM_MAX_IF];
+            for (int i = 0; i < n; i++) dv[i] = r[i] - r_prev[i], dw[i] = xt[i] - xt_prev[i];
+            push_column(cs, dv, dw);
+        }
+        if (res <= cs->p.tol) {
+            if (k + 1 > cs->stats.max_iterations_in_step) cs->stats.max_iterations_in_step = k + 1;
+            if (res > cs->stats.max_interface_residual) cs->stats.max_interface_residual = res;
+            accept_bodies(cs, h, f_new);
+            return HD_OK;
+        }
+        if (!isfinite(res)) break;
+        memcpy(r_prev, r, sizeof r);
+        memcpy(xt_prev, xt, sizeof xt);
+        iqn_update(cs, x, xt, r, x);
+    }
+    hd_integrator_restore(&cs->it, &cs->snap);
+    cs->api->restore_state(cs->engine, cs->engine_snap);
+    return hd_error_set(err, HD_ENUMERIC,
+                        "co-simulation with %s did not converge in the step from t = %.6f s (h = %.3g s): "
+                        "interface residual %.3g m after %d iterations (tolerance %.3g m); bodies: C1 U = %.4g, "
+                        "C2 U = %.4g, pulley U = %.4g m",
+                        cs->api->name, t, h, res, cs->p.max_iter, cs->p.tol, cs->bv.pos[HD_B_UC1],
+                        cs->bv.pos[HD_B_UC2], cs->bv.pos[HD_B_UP]);
+}

@@ -1,0 +1,13 @@
+# The ODE backend plugin; skipped (with a message) where libode-dev is not installed.
+pkg_check_modules(ODE IMPORTED_TARGET ode)
+if(NOT ODE_FOUND)
+  message(STATUS "ODE (libode-dev) not found: the ode backend plugin is skipped")
+  return()
+endif()
+add_library(hd_backend_ode MODULE hd_ode_backend.c)
+target_include_directories(hd_backend_ode PRIVATE ${CMAKE_SOURCE_DIR}/backends)
+target_compile_definitions(hd_backend_ode PRIVATE HD_ODE_VERSION="${ODE_VERSION}")
+target_link_libraries(hd_backend_ode PRIVATE PkgConfig::ODE m)
+set_target_properties(hd_backend_ode PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${HD_PLUGIN_BUILD_DIR})
+install(TARGETS hd_backend_ode LIBRARY DESTINATION ${HD_PLUGIN_INSTALL_DIR})
+set(HD_HAVE_ODE ON PARENT_SCOPE)

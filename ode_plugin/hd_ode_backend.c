@@ -1,0 +1,200 @@
+/* The ODE backend: conveyances and pulley as Open Dynamics Engine bodies.
+ *
+ * ODE's plane is x (lateral) and y (vertical, our z); a Plane2D joint keeps each body in it
+ * with rotation about the normal only, and its motors lock what the body may not do: the
+ * conveyances' rotation, the pulley's lateral motion (it runs in a slide rail). Gravity is
+ * off (the rope pre-stress carries it) and every load comes from the rope core. dWorldStep
+ * is ODE's direct (accurate) solver; it integrates a free body with a constant force by
+ * semi-implicit Euler. */
+#include <math.h>
+#include <ode/ode.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hd_backend.h"
+
+#ifndef HD_ODE_VERSION
+#define HD_ODE_VERSION "unknown"
+#endif
+
+#define MAX_BODIES 8
+#define BODY_REALS 13 /* position 3, quaternion 4, linear velocity 3, angular velocity 3 */
+
+typedef struct {
+    dWorldID world;
+    int n;
+    dBodyID body[MAX_BODIES];
+    dJointID plane[MAX_BODIES];
+} engine;
+
+static int ode_users; /* dInitODE2 / dCloseODE pairs for the engines alive */
+
+static const char *version(void) { return "ODE " HD_ODE_VERSION; }
+static int precision(void) { return (int)(8 * sizeof(dReal)); }
+
+static void set_mass_props(dBodyID b, double mass, double inertia)
+{
+    dMass m;
+    dMassSetZero(&m);
+    double I = inertia > 0 ? inertia : mass; /* a body that cannot rotate: any positive value */
+    dMassSetParameters(&m, mass, 0, 0, 0, I, I, I, 0, 0, 0);
+    dBodySetMass(b, &m);
+}
+
+static void destroy(void *p)
+{
+    engine *e = p;
+    if (!e) return;
+    if (e->world) dWorldDestroy(e->world); /* destroys its bodies and joints */
+    free(e);
+    if (--ode_users == 0) dCloseODE();
+}
+
+static void *create(const hd_body_desc *d, int n, char *err, int errlen)
+{
+    if (n < 1 || n > MAX_BODIES) {
+        snprintf(err, (size_t)errlen, "the ODE backend takes 1 to %d bodies, got %d", MAX_BODIES, n);
+        return NULL;
+    }
+    if (ode_users++ == 0) dInitODE2(0);
+    if (!dCheckConfiguration("ODE_double_precision")) {
+        snprintf(err, (size_t)errlen, "this ODE library is built in single precision (%s); hoistdyn needs double",
+                 dGetConfiguration());
+        if (--ode_users == 0) dCloseODE();
+        return NULL;
+    }
+    engine *e = calloc(1, sizeof *e);
+    if (!e) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        if (--ode_users == 0) dCloseODE();
+        return NULL;
+    }
+    e->world = dWorldCreate();
+    dWorldSetGravity(e->world, 0, 0, 0);
+    dWorldSetAutoDisableFlag(e->world, 0);
+    e->n = n;
+    for (int i = 0; i < n; i++) {
+        if (!(d[i].mass > 0) || ((d[i].dofs & HD_DOF_ROT) && !(d[i].inertia > 0))) {
+            snprintf(err, (size_t)errlen, "body %s: mass and inertia must be positive", d[i].name);
+            destroy(e);
+            return NULL;
+        }
+        e->body[i] = dBodyCreate(e->world);
+        set_mass_props(e->body[i], d[i].mass, d[i].inertia);
+        dBodySetPosition(e->body[i], 0, 0, 0);
+        e->plane[i] = dJointCreatePlane2D(e->world, 0);
+        dJointAttach(e->plane[i], e->body[i], 0);
+        /* a motor at zero speed with unbounded force holds a degree of freedom still */
+        if (!(d[i].dofs & HD_DOF_X)) {
+            dJointSetPlane2DXParam(e->plane[i], dParamVel, 0);
+            dJointSetPlane2DXParam(e->plane[i], dParamFMax, dInfinity);
+        }
+        if (!(d[i].dofs & HD_DOF_Z)) {
+            dJointSetPlane2DYParam(e->plane[i], dParamVel, 0);
+            dJointSetPlane2DYParam(e->plane[i], dParamFMax, dInfinity);
+        }
+        if (!(d[i].dofs & HD_DOF_ROT)) {
+            dJointSetPlane2DAngleParam(e->plane[i], dParamVel, 0);
+            dJointSetPlane2DAngleParam(e->plane[i], dParamFMax, dInfinity);
+        }
+    }
+    return e;
+}
+
+static int set_mass(void *p, int i, double mass, double inertia)
+{
+    engine *e = p;
+    if (i < 0 || i >= e->n || !(mass > 0)) return -1;
+    set_mass_props(e->body[i], mass, inertia);
+    return 0;
+}
+
+static size_t state_size(const void *p) { return (size_t)((const engine *)p)->n * BODY_REALS * sizeof(double); }
+
+static void save_state(const void *p, void *buf)
+{
+    const engine *e = p;
+    double *s = buf;
+    for (int i = 0; i < e->n; i++, s += BODY_REALS) {
+        const dReal *x = dBodyGetPosition(e->body[i]), *q = dBodyGetQuaternion(e->body[i]);
+        const dReal *v = dBodyGetLinearVel(e->body[i]), *w = dBodyGetAngularVel(e->body[i]);
+        for (int k = 0; k < 3; k++) s[k] = x[k], s[7 + k] = v[k], s[10 + k] = w[k];
+        for (int k = 0; k < 4; k++) s[3 + k] = q[k];
+    }
+}
+
+static void restore_state(void *p, const void *buf)
+{
+    engine *e = p;
+    const double *s = buf;
+    for (int i = 0; i < e->n; i++, s += BODY_REALS) {
+        dQuaternion q = {s[3], s[4], s[5], s[6]};
+        dBodySetPosition(e->body[i], s[0], s[1], s[2]);
+        dBodySetQuaternion(e->body[i], q);
+        dBodySetLinearVel(e->body[i], s[7], s[8], s[9]);
+        dBodySetAngularVel(e->body[i], s[10], s[11], s[12]);
+    }
+}
+
+static int step(void *p, double h, const double *loads, char *err, int errlen)
+{
+    engine *e = p;
+    for (int k = 0; k < 3 * e->n; k++)
+        if (!isfinite(loads[k])) {
+            snprintf(err, (size_t)errlen, "load %d of body %d is not finite", k % 3, k / 3);
+            return -1;
+        }
+    double saved[MAX_BODIES * BODY_REALS];
+    save_state(e, saved);
+    for (int i = 0; i < e->n; i++) {
+        dBodyAddForce(e->body[i], loads[3 * i], loads[3 * i + 1], 0);
+        dBodyAddTorque(e->body[i], 0, 0, loads[3 * i + 2]);
+    }
+    if (!dWorldStep(e->world, h)) {
+        restore_state(e, saved);
+        snprintf(err, (size_t)errlen, "dWorldStep failed (out of memory)");
+        return -1;
+    }
+    double now[MAX_BODIES * BODY_REALS];
+    save_state(e, now);
+    for (int k = 0; k < e->n * BODY_REALS; k++)
+        if (!isfinite(now[k])) {
+            restore_state(e, saved);
+            snprintf(err, (size_t)errlen, "the ODE state became non-finite");
+            return -1;
+        }
+    return 0;
+}
+
+static void get_state(const void *p, hd_body_state *out)
+{
+    const engine *e = p;
+    for (int i = 0; i < e->n; i++) {
+        const dReal *x = dBodyGetPosition(e->body[i]), *q = dBodyGetQuaternion(e->body[i]);
+        const dReal *v = dBodyGetLinearVel(e->body[i]), *w = dBodyGetAngularVel(e->body[i]);
+        out[i] = (hd_body_state){x[0], x[1], 2 * atan2(q[3], q[0]), v[0], v[1], w[2]};
+    }
+}
+
+static void set_state(void *p, const hd_body_state *in)
+{
+    engine *e = p;
+    for (int i = 0; i < e->n; i++) {
+        dQuaternion q = {cos(0.5 * in[i].rot), 0, 0, sin(0.5 * in[i].rot)};
+        dBodySetPosition(e->body[i], in[i].x, in[i].z, 0);
+        dBodySetQuaternion(e->body[i], q);
+        dBodySetLinearVel(e->body[i], in[i].vx, in[i].vz, 0);
+        dBodySetAngularVel(e->body[i], 0, 0, in[i].vrot);
+    }
+}
+
+static const hd_backend_api api = {
+    .version = HD_BACKEND_VERSION, .name = "ode", .engine_version = version, .precision = precision,
+    .create = create, .destroy = destroy, .set_mass = set_mass, .step = step, .get_state = get_state,
+    .state_size = state_size, .save_state = save_state, .restore_state = restore_state,
+    .set_state = set_state,
+};
+
+const hd_backend_api *hd_backend_entry(void);
+const hd_backend_api *hd_backend_entry(void) { return &api; }
