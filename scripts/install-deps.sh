@@ -8,6 +8,7 @@ packages=(
   libsuitesparse-dev                 # KLU sparse LU
   liblapack-dev libopenblas-dev      # modal analysis (dsygv, dgeqrf)
   libcjson-dev                       # scenario files
+  libfftw3-dev                       # FFT and wavelet analysis (analysis/)
   libode-dev                         # ODE backend plugin (optional: skipped when absent)
   gnuplot-nox                        # plots of a run (optional at run time)
 )

@@ -1,0 +1,27 @@
+/* hd_csv.h - a small reader for the numeric CSV files of a run folder (timeseries.csv,
+ * fields.csv): one header line of column names, then rows of numbers separated by commas.
+ * Blank lines are skipped. The whole table is held in memory, row-major. */
+#ifndef HD_CSV_H
+#define HD_CSV_H
+
+#include "hd_error.h"
+
+typedef struct {
+    int nrow, ncol;
+    char **name;       /* ncol column names (point into names_buf) */
+    double *data;      /* nrow x ncol */
+    char *names_buf;
+} hd_csv;
+
+/* Reads path into *t (zeroed first). A missing or unreadable file is HD_EINPUT, a row with
+ * the wrong number of fields or a field that is not a number HD_EINPUT naming the line. */
+hd_status hd_csv_read(const char *path, hd_csv *t, hd_error *err);
+void hd_csv_free(hd_csv *t);
+
+/* Index of a column by name, or -1. */
+int hd_csv_find(const hd_csv *t, const char *name);
+
+/* Value at row r, column c. */
+static inline double hd_csv_at(const hd_csv *t, int r, int c) { return t->data[(long)r * t->ncol + c]; }
+
+#endif
