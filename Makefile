@@ -7,7 +7,7 @@ JOBS ?= 2
 BUILD ?= build
 ASAN_BUILD ?= build-asan
 
-.PHONY: all deps build run test test-asan bench clean
+.PHONY: all deps build run test test-asan test-no-engines bench clean
 
 all: build
 
@@ -25,6 +25,13 @@ run: build
 test: build
 	cd $(BUILD) && ctest --output-on-failure
 	$(MAKE) test-asan
+	$(MAKE) test-no-engines
+
+# As on a machine without the engines' -dev packages: plugins skipped, everything else passes.
+test-no-engines: deps
+	cmake -S . -B build-no-engines -DCMAKE_BUILD_TYPE=Release -DHD_WERROR=ON -DHD_WITH_ODE=OFF -DHD_WITH_BULLET=OFF
+	cmake --build build-no-engines -j$(JOBS)
+	cd build-no-engines && ctest --output-on-failure
 
 test-asan: deps
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHD_WERROR=ON -DHD_SANITIZE=ON
@@ -35,4 +42,4 @@ bench: build
 	./$(BUILD)/benchmarks/bench_trip
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) build-no-engines

@@ -3,4 +3,4 @@ add_library(hoistdyn_backends STATIC hd_registry.c native_cosim/hd_native_cosim.
 target_include_directories(hoistdyn_backends PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/core)
 target_compile_definitions(hoistdyn_backends PRIVATE
   HD_BUILD_PLUGIN_DIR="${HD_PLUGIN_BUILD_DIR}" HD_INSTALL_PLUGIN_DIR="${HD_PLUGIN_INSTALL_DIR}")
-target_link_libraries(hoistdyn_backends PUBLIC ${CMAKE_DL_LIBS} m)
+target_link_libraries(hoistdyn_backends PUBLIC hoistdyn_core ${CMAKE_DL_LIBS} m)

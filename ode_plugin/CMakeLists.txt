@@ -1,5 +1,8 @@
 # The ODE backend plugin; skipped (with a message) where libode-dev is not installed.
-pkg_check_modules(ODE IMPORTED_TARGET ode)
+option(HD_WITH_ODE "Build the ODE backend plugin when libode-dev is installed" ON)
+if(HD_WITH_ODE)
+  pkg_check_modules(ODE IMPORTED_TARGET ode)
+endif()
 if(NOT ODE_FOUND)
   message(STATUS "ODE (libode-dev) not found: the ode backend plugin is skipped")
   return()

@@ -89,14 +89,17 @@ static void *create(const hd_body_desc *d, int n, char *err, int errlen)
         if (!(d[i].dofs & HD_DOF_X)) {
             dJointSetPlane2DXParam(e->plane[i], dParamVel, 0);
             dJointSetPlane2DXParam(e->plane[i], dParamFMax, dInfinity);
+            dJointSetPlane2DXParam(e->plane[i], dParamCFM, 0);
         }
         if (!(d[i].dofs & HD_DOF_Z)) {
             dJointSetPlane2DYParam(e->plane[i], dParamVel, 0);
             dJointSetPlane2DYParam(e->plane[i], dParamFMax, dInfinity);
+            dJointSetPlane2DYParam(e->plane[i], dParamCFM, 0);
         }
         if (!(d[i].dofs & HD_DOF_ROT)) {
             dJointSetPlane2DAngleParam(e->plane[i], dParamVel, 0);
             dJointSetPlane2DAngleParam(e->plane[i], dParamFMax, dInfinity);
+            dJointSetPlane2DAngleParam(e->plane[i], dParamCFM, 0);
         }
     }
     return e;

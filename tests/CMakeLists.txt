@@ -27,3 +27,13 @@ hd_test(cwt)
 target_link_libraries(test_cwt hoistdyn_analysis)
 hd_test(stats)
 target_link_libraries(test_stats hoistdyn_analysis)
+hd_test(backend_conformance)
+target_link_libraries(test_backend_conformance hoistdyn_backends)
+hd_test(cross_validation)
+target_link_libraries(test_cross_validation hoistdyn_backends)
+
+# a plugin of the wrong interface version, for the loader's refusal
+add_library(hd_backend_badversion MODULE plugins/hd_backend_badversion.c)
+target_include_directories(hd_backend_badversion PRIVATE ${CMAKE_SOURCE_DIR}/backends)
+set_target_properties(hd_backend_badversion PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test_plugins)
+add_test(NAME plugins COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_plugins.sh $<TARGET_FILE:hoistdyn> ${CMAKE_BINARY_DIR}/test_plugins)

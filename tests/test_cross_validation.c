@@ -1,0 +1,106 @@
+/* Cross-validation of the co-simulated backends against the native monolithic DAE on the
+ * first 30 s of the default trip (the acceleration phase included), and the full trip on
+ * each engine. The reference is the native run at h = 0.125 ms; how converged it is, is
+ * printed (native at 0.25 ms against it). */
+#include <stdio.h>
+#include <string.h>
+
+#include "hd_registry.h"
+#include "hd_run.h"
+#include "test_util.h"
+
+static const char *channels[] = {"C1_U_dyn", "C2_U_dyn", "P_U_dyn", "P_theta_dyn", "C1_Y"};
+enum { NCH = 5 };
+
+static double rel_l2(const hd_run_result *a, const hd_run_result *ref, const char *name)
+{
+    int ca = hd_observe_find(&a->ch, name), cr = hd_observe_find(&ref->ch, name);
+    double num = 0, den = 0;
+    int n = a->n_samples < ref->n_samples ? a->n_samples : ref->n_samples;
+    for (int k = 0; k < n; k++) {
+        double x = a->series[(size_t)k * a->ch.n + ca], y = ref->series[(size_t)k * ref->ch.n + cr];
+        num += (x - y) * (x - y), den += y * y;
+    }
+    return sqrt(num / den);
+}
+
+static int native_run(hd_scenario sc, double h, double t_end, hd_run_result *res)
+{
+    hd_hoist hh;
+    hd_error err;
+    sc.h = h;
+    if (hd_hoist_build(&hh, &sc, 1, &err) != HD_OK || hd_run_trip_until(&hh, 0, t_end, NULL, NULL, res, &err) != HD_OK) {
+        printf("FAIL: native: %s\n", err.msg);
+        return -1;
+    }
+    hd_hoist_free(&hh);
+    return 0;
+}
+
+static int cosim_run(hd_scenario sc, const hd_backend_api *api, double h, double t_end, hd_run_result *res)
+{
+    hd_error err;
+    hd_cosim_params cp = {1e-9, 30};
+    sc.h = h;
+    if (hd_run_trip_cosim(&sc, api, &cp, 0, t_end, NULL, NULL, res, &err) != HD_OK) {
+        printf("FAIL: %s at h = %g: %s\n", api->name, h, err.msg);
+        return -1;
+    }
+    return 0;
+}
+
+static void row(const char *what, const hd_run_result *r, const hd_run_result *ref, double *e)
+{
+    printf("  %-24s", what);
+    for (int c = 0; c < NCH; c++) printf(" %10.4f", 100 * (e[c] = rel_l2(r, ref, channels[c])));
+    printf(" %8.2f\n", r->wall_s);
+}
+
+int main(void)
+{
+    hd_scenario sc;
+    hd_scenario_default(&sc);
+    const double T = 30.0;
+    hd_run_result ref, fine;
+    if (native_run(sc, 1.25e-4, T, &ref) || native_run(sc, 2.5e-4, T, &fine)) return tu_finish() + 1;
+    printf("relative L2 error [%%] against native at h = 0.125 ms over 0..%.0f s\n  %-24s", T, "run");
+    for (int c = 0; c < NCH; c++) printf(" %10s", channels[c]);
+    printf(" %8s\n", "wall [s]");
+    double e[NCH];
+    row("native h = 0.25 ms", &fine, &ref, e);
+    const char *names[] = {"native-cosim", "ode", "bullet", "bullet-float"};
+    for (size_t i = 0; i < sizeof names / sizeof *names; i++) {
+        hd_backend_ref br;
+        hd_error err;
+        if (hd_backend_load(names[i], &br, &err) != HD_OK) {
+            printf("  %s not available, skipped\n", names[i]);
+            continue;
+        }
+        hd_run_result a, b;
+        double ea[NCH], eb[NCH];
+        char label[64];
+        if (cosim_run(sc, br.api, 2.5e-4, T, &a) || cosim_run(sc, br.api, 1e-3, T, &b)) return tu_finish() + 1;
+        snprintf(label, sizeof label, "%s h = 0.25 ms", names[i]);
+        row(label, &a, &ref, ea);
+        snprintf(label, sizeof label, "%s h = 1 ms", names[i]);
+        row(label, &b, &ref, eb);
+        int single = br.api->precision() < 64;
+        if (!single) {
+            CHECK(ea[0] < 0.01 && ea[1] < 0.01, "%s, h = 0.25 ms: conveyances within 1 %% (C1 %.3f %%, C2 %.3f %%)", names[i],
+                  100 * ea[0], 100 * ea[1]);
+            CHECK(ea[2] < 0.03, "%s, h = 0.25 ms: pulley within 3 %% (%.3f %%)", names[i], 100 * ea[2]);
+        }
+        CHECK(eb[0] > ea[0] && eb[1] > ea[1] && eb[2] > ea[2], "%s: the errors at h = 1 ms are larger than at 0.25 ms", names[i]);
+        hd_run_result_free(&a), hd_run_result_free(&b);
+        /* the whole trip at the default step: no blow-up with the 4 t pulley on 853 m of rope */
+        hd_run_result full;
+        if (cosim_run(sc, br.api, sc.h, 0, &full)) return tu_finish() + 1;
+        CHECK(full.t_end > 78.4 && full.stats.max_constraint_residual < 1e-9,
+              "%s: the full trip at h = %g s runs to the end (%.2f s in %.2f s wall, %.2f iterations per step)", names[i],
+              sc.h, full.t_end, full.wall_s, (double)full.cosim.iterations / full.cosim.steps);
+        hd_run_result_free(&full);
+        hd_backend_unload(&br);
+    }
+    hd_run_result_free(&ref), hd_run_result_free(&fine);
+    return tu_finish();
+}
