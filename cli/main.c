@@ -14,7 +14,8 @@ static void usage(FILE *f)
             "Commands:\n"
             "  run      simulate a trip and write time series, rope fields and a run record\n"
             "  modes    natural frequencies of the configuration frozen at one time\n"
-            "  backends the rigid-body backends available (native, native-cosim, plugins)\n\n"
+            "  backends the rigid-body backends available (native, native-cosim, plugins)\n"
+            "  compare  one scenario on several backends against the native DAE, with orders\n\n"
             "  hoistdyn COMMAND --help   options of a command\n"
             "  hoistdyn --version        version\n");
 }
@@ -37,6 +38,7 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "run")) return cmd_run(argc - 1, argv + 1);
     if (!strcmp(cmd, "modes")) return cmd_modes(argc - 1, argv + 1);
     if (!strcmp(cmd, "backends")) return cmd_backends(argc - 1, argv + 1);
-    fprintf(stderr, "hoistdyn: unknown command '%s' (commands: run, modes, backends; see hoistdyn --help)\n", cmd);
+    if (!strcmp(cmd, "compare")) return cmd_compare(argc - 1, argv + 1);
+    fprintf(stderr, "hoistdyn: unknown command '%s' (commands: run, modes, backends, compare; see hoistdyn --help)\n", cmd);
     return EXIT_USAGE;
 }

@@ -270,6 +270,15 @@ hd_status hd_cosim_advance(hd_cosim *cs, double h, hd_error *err)
     for (int k = 0; k < cs->p.max_iter; k++) {
         from_vec(cs, x, pos);
         if ((st = rope_step(cs, h, pos, f_new, err)) != HD_OK) return st;
+        /* guides and cylinder by the trapezoidal rule, as functions of the interface positions
+         * alone (mean position, and the mean velocity (x - x_n) / h), so that the iteration
+         * stays a fixed point in x */
+        double mid_pos[HD_B_COUNT], mid_vel[HD_B_COUNT];
+        for (int k2 = 0; k2 < HD_B_COUNT; k2++) {
+            mid_pos[k2] = 0.5 * (cs->bv.pos[k2] + pos[k2]);
+            mid_vel[k2] = (pos[k2] - cs->bv.pos[k2]) / h;
+        }
+        hd_hoist_body_loads(ho, t + 0.5 * h, mid_pos, mid_vel, mass, other);
         if ((st = body_step(cs, h, other, f_new, 0.5, err)) != HD_OK) return st;
         double pt[HD_B_COUNT] = {0}, vt[HD_B_COUNT];
         read_bodies(cs, pt, vt);

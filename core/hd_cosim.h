@@ -9,7 +9,8 @@
  *       cylinder from the state at t_n); then the ropes step with the bodies' new positions,
  *       and their multipliers give the rope forces of t_n+1.
  *   iterated (tol > 0): the same step is repeated from saved states of both sides, the
- *       bodies now loaded with the mean of the rope forces at t_n and t_n+1, until the body
+ *       bodies now loaded with the mean of the rope forces at t_n and t_n+1 and the guides
+ *       and the cylinder by the trapezoidal rule, until the body
  *       positions that the ropes were given and those the bodies reach agree to tol. The
  *       fixed point is accelerated by interface quasi-Newton (IQN-ILS, Degroote et al. 2009)
  *       with the secant columns kept across steps, which the added mass of long ropes on
