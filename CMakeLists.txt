@@ -11,8 +11,9 @@ endif()
 option(HD_WERROR "Treat compiler warnings as errors" OFF)
 option(HD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
-add_compile_options(-Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes
-                    -Wno-unused-parameter)
+add_compile_options(-Wall -Wextra -Wshadow -Wno-unused-parameter
+                    $<$<COMPILE_LANGUAGE:C>:-Wstrict-prototypes>
+                    $<$<COMPILE_LANGUAGE:C>:-Wmissing-prototypes>)
 if(HD_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -39,6 +40,7 @@ set(HD_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_FULL_LIBDIR}/hoistdyn)
 add_subdirectory(core)
 add_subdirectory(backends)
 add_subdirectory(ode_plugin)
+add_subdirectory(bullet_plugin)
 add_subdirectory(analysis)
 add_subdirectory(cli)
 

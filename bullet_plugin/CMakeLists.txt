@@ -1,0 +1,1 @@
+# The Bullet backend plugins (C++); skipped where libbullet-dev is not installed.
