@@ -27,8 +27,10 @@ static hd_cwt_point cwt_point(const hd_channel_analysis *r, int k, int j)
 hd_cwt_point hd_channel_cwt_max(const hd_channel_analysis *r, double ta, double tb)
 {
     hd_cwt_point none = {0, NAN, NAN, 0, 0};
-    int k0 = (int)ceil((ta - r->t0) / r->dt - 1e-9), k1 = (int)ceil((tb - r->t0) / r->dt - 1e-9), k, j;
-    if (!hd_cwt_max(&r->cwt, k0, k1, &k, &j)) return none;
+    /* clamp in double first: tb may be a huge "to the end" */
+    double u0 = fmin(fmax(ceil((ta - r->t0) / r->dt - 1e-9), 0), r->n), u1 = fmin(fmax(ceil((tb - r->t0) / r->dt - 1e-9), 0), r->n);
+    int k, j;
+    if (!hd_cwt_max(&r->cwt, (int)u0, (int)u1, &k, &j)) return none;
     return cwt_point(r, k, j);
 }
 

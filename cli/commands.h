@@ -6,5 +6,6 @@ int cmd_run(int argc, char **argv);
 int cmd_modes(int argc, char **argv);
 int cmd_backends(int argc, char **argv);
 int cmd_compare(int argc, char **argv);
+int cmd_analyze(int argc, char **argv);
 
 #endif

@@ -15,7 +15,8 @@ static void usage(FILE *f)
             "  run      simulate a trip and write time series, rope fields and a run record\n"
             "  modes    natural frequencies of the configuration frozen at one time\n"
             "  backends the rigid-body backends available (native, native-cosim, plugins)\n"
-            "  compare  one scenario on several backends against the native DAE, with orders\n\n"
+            "  compare  one scenario on several backends against the native DAE, with orders\n"
+            "  analyze  spectra, wavelet scalograms, envelopes, dangerous sections, Q and S of a run\n\n"
             "  hoistdyn COMMAND --help   options of a command\n"
             "  hoistdyn --version        version\n");
 }
@@ -39,6 +40,7 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "modes")) return cmd_modes(argc - 1, argv + 1);
     if (!strcmp(cmd, "backends")) return cmd_backends(argc - 1, argv + 1);
     if (!strcmp(cmd, "compare")) return cmd_compare(argc - 1, argv + 1);
-    fprintf(stderr, "hoistdyn: unknown command '%s' (commands: run, modes, backends, compare; see hoistdyn --help)\n", cmd);
+    if (!strcmp(cmd, "analyze")) return cmd_analyze(argc - 1, argv + 1);
+    fprintf(stderr, "hoistdyn: unknown command '%s' (commands: run, modes, backends, compare, analyze; see hoistdyn --help)\n", cmd);
     return EXIT_USAGE;
 }
