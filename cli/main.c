@@ -36,6 +36,10 @@ int main(int argc, char **argv)
         printf("hoistdyn %s\n", HD_VERSION);
         return EXIT_OK;
     }
+    /* getopt names the program by argv[0] in its messages: "hoistdyn run: ..." */
+    static char prog[64];
+    snprintf(prog, sizeof prog, "hoistdyn %s", cmd);
+    argv[1] = prog;
     if (!strcmp(cmd, "run")) return cmd_run(argc - 1, argv + 1);
     if (!strcmp(cmd, "modes")) return cmd_modes(argc - 1, argv + 1);
     if (!strcmp(cmd, "backends")) return cmd_backends(argc - 1, argv + 1);
