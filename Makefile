@@ -1,6 +1,7 @@
 # Convenience front end: every target installs what it needs first (Debian packages via
 # scripts/install-deps.sh), configures CMake and builds.
-#   make run    the paper's default scenario: out/default/{timeseries,fields}.csv, run.json, response.png
+#   make run    the paper's default scenario: out/default/{timeseries,fields}.csv, run.json,
+#               its analysis (spectra, wavelet scalograms, envelopes, dangerous sections) and plots
 #   make test   the test suite, then once more under AddressSanitizer + UBSan
 #   make bench  the speed and accuracy benchmark tables
 JOBS ?= 2
@@ -20,7 +21,11 @@ build: deps
 
 run: build
 	./$(BUILD)/cli/hoistdyn run --out out/default
-	@if command -v gnuplot >/dev/null; then gnuplot -e "dir='out/default'" scripts/plot_run.gp && echo "plot: out/default/response.png"; fi
+	./$(BUILD)/cli/hoistdyn analyze out/default
+	@if command -v gnuplot >/dev/null; then \
+	  gnuplot -e "dir='out/default'" scripts/plot_run.gp && \
+	  gnuplot -e "dir='out/default'; ch='C1_U_dyn'" scripts/plot_analysis.gp && \
+	  echo "plots: out/default/response.png, out/default/analysis_*.png"; fi
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure
@@ -40,6 +45,8 @@ test-asan: deps
 
 bench: build
 	./$(BUILD)/benchmarks/bench_trip
+	./$(BUILD)/benchmarks/bench_backends
+	./$(BUILD)/benchmarks/bench_cwt
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) build-no-engines
