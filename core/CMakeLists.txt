@@ -10,6 +10,7 @@ add_library(hoistdyn_core STATIC
   hd_linsolve.c
   hd_integrator.c
   hd_modes.c
+  hd_modes_track.c
   hd_hoist.c
   hd_observe.c
   hd_run.c

@@ -1,5 +1,6 @@
 #include "hd_modes.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,6 +13,13 @@ void dorgqr_(const int *m, const int *n, const int *k, double *a, const int *lda
 void dsygv_(const int *itype, const char *jobz, const char *uplo, const int *n, double *a,
             const int *lda, double *b, const int *ldb, double *w, double *work, const int *lwork,
             int *info);
+void dsygvx_(const int *itype, const char *jobz, const char *range, const char *uplo, const int *n,
+             double *a, const int *lda, double *b, const int *ldb, const double *vl, const double *vu,
+             const int *il, const int *iu, const double *abstol, int *m, double *w, double *z,
+             const int *ldz, double *work, const int *lwork, int *iwork, int *ifail, int *info);
+void dgemm_(const char *ta, const char *tb, const int *m, const int *n, const int *k,
+            const double *alpha, const double *a, const int *lda, const double *b, const int *ldb,
+            const double *beta, double *c, const int *ldc);
 
 /* The family of every coordinate: rope blocks by position, bodies by the constraints they
  * appear in. */
@@ -181,4 +189,205 @@ void hd_modes_free(hd_modes *md)
         free(md->shape[k]);
     }
     memset(md, 0, sizeof *md);
+}
+
+void hd_modes_mass_times(const hd_model *m, const hd_frame *fr, const hd_step_matrices *sm,
+                         const double *x, double *y)
+{
+    memset(y, 0, (size_t)m->n_q * sizeof(double));
+    for (int s = 0; s < m->n_sec; s++) {
+        const hd_section *sc = &m->sec[s];
+        for (int pass = 0; pass < 2; pass++) {
+            int n = pass ? sc->ny : sc->nu, o = sc->off + (pass ? sc->nu : 0);
+            const double *Ms = pass ? sm->My[s] : sm->Mu[s];
+            for (int i = 0; i < n; i++) {
+                double acc = 0;
+                for (int j = 0; j < n; j++) acc += 0.5 * (Ms[i * n + j] + Ms[j * n + i]) * x[o + j];
+                y[o + i] = acc;
+            }
+        }
+    }
+    for (int b = 0; b < m->n_body; b++) {
+        int d = hd_model_body_dof(m, b);
+        y[d] = fr->body_m[b] * x[d];
+    }
+}
+
+double hd_modes_mac(const hd_model *m, const hd_frame *fr, const hd_step_matrices *sm,
+                    const double *a, const double *b, double *work)
+{
+    double *Ma = work, *Mb = work + m->n_q, ab = 0, aa = 0, bb = 0;
+    hd_modes_mass_times(m, fr, sm, a, Ma);
+    hd_modes_mass_times(m, fr, sm, b, Mb);
+    for (int i = 0; i < m->n_q; i++) {
+        ab += a[i] * Mb[i];
+        aa += a[i] * Ma[i];
+        bb += b[i] * Mb[i];
+    }
+    return aa > 0 && bb > 0 ? ab * ab / (aa * bb) : 0.0;
+}
+
+/* ---- repeated analyses ---------------------------------------------------------------- */
+
+struct hd_modes_ws {
+    const hd_model *m;
+    hd_step_matrices sm;
+    int nf[2], k[2];
+    int *fam;           /* field of every coordinate */
+    int *idx[2];        /* the family's coordinates */
+    int *pos;           /* coordinate -> position in its family */
+    double *Z[2];       /* nf x k null-space basis (column-major) */
+    double *Mf, *Kf, *T, *Mr, *Kr, *w, *X, *S, *work;
+    int *iwork, *ifail, lwork;
+};
+
+void hd_modes_ws_free(hd_modes_ws *ws)
+{
+    if (!ws) return;
+    hd_step_matrices_free(&ws->sm, ws->m);
+    for (int F = 0; F < 2; F++) free(ws->idx[F]), free(ws->Z[F]);
+    free(ws->fam), free(ws->pos), free(ws->Mf), free(ws->Kf), free(ws->T), free(ws->Mr), free(ws->Kr);
+    free(ws->w), free(ws->X), free(ws->S), free(ws->work), free(ws->iwork), free(ws->ifail);
+    free(ws);
+}
+
+/* Z: the last nf - mf columns of the orthogonal factor of G^T (as solve_family). */
+static hd_status ws_basis(hd_modes_ws *ws, const int *fam, int F, hd_error *err)
+{
+    const hd_model *m = ws->m;
+    int nf = 0, mf = 0, nq = m->n_q, info = 0, lwork = -1;
+    ws->idx[F] = malloc((size_t)nq * sizeof(int));
+    if (!ws->idx[F]) return hd_error_set(err, HD_ESYSTEM, "out of memory in the modal analysis");
+    for (int i = 0; i < nq; i++)
+        if (fam[i] == F) ws->pos[i] = nf, ws->idx[F][nf++] = i;
+    double *Q = calloc((size_t)nf * nf + 1, sizeof(double)), *tau = calloc((size_t)nf + 1, sizeof(double)), wq;
+    if (!Q || !tau) {
+        free(Q), free(tau);
+        return hd_error_set(err, HD_ESYSTEM, "out of memory in the modal analysis");
+    }
+    for (int c = 0; c < m->n_con; c++) {
+        if ((int)m->con[c].field != F) continue;
+        for (int t = m->con_start[c]; t < m->con_start[c + 1]; t++)
+            Q[(size_t)mf * nf + ws->pos[m->con_dof[t]]] = m->con_coef[t];
+        mf++;
+    }
+    dgeqrf_(&nf, &mf, Q, &nf, tau, &wq, &lwork, &info);
+    lwork = (int)wq + nf * 64;
+    double *work = malloc((size_t)lwork * sizeof(double));
+    if (work) dgeqrf_(&nf, &mf, Q, &nf, tau, work, &lwork, &info);
+    if (work && info == 0) dorgqr_(&nf, &nf, &mf, Q, &nf, tau, work, &lwork, &info);
+    hd_status st = HD_OK;
+    if (!work) st = hd_error_set(err, HD_ESYSTEM, "out of memory in the modal analysis");
+    else if (info != 0) st = hd_error_set(err, HD_ENUMERIC, "QR of the constraint matrix failed (info %d)", info);
+    ws->nf[F] = nf, ws->k[F] = nf - mf;
+    ws->Z[F] = malloc((size_t)nf * (nf - mf) * sizeof(double) + 1);
+    if (st == HD_OK && !ws->Z[F]) st = hd_error_set(err, HD_ESYSTEM, "out of memory in the modal analysis");
+    if (st == HD_OK) memcpy(ws->Z[F], Q + (size_t)mf * nf, (size_t)nf * (nf - mf) * sizeof(double));
+    free(Q), free(tau), free(work);
+    return st;
+}
+
+hd_status hd_modes_ws_create(const hd_model *m, hd_modes_ws **out, hd_error *err)
+{
+    hd_modes_ws *ws = calloc(1, sizeof *ws);
+    int nq = m->n_q, *fam = malloc((size_t)nq * sizeof(int));
+    *out = NULL;
+    if (!ws || !fam) {
+        free(ws), free(fam);
+        return hd_error_set(err, HD_ESYSTEM, "out of memory in the modal analysis");
+    }
+    ws->m = m;
+    ws->fam = fam;
+    ws->pos = malloc((size_t)nq * sizeof(int));
+    hd_status st = ws->pos && hd_step_matrices_alloc(&ws->sm, m) == HD_OK
+                       ? HD_OK : hd_error_set(err, HD_ESYSTEM, "out of memory in the modal analysis");
+    classify(m, fam);
+    for (int F = 0; F < 2 && st == HD_OK; F++) st = ws_basis(ws, fam, F, err);
+    if (st == HD_OK) {
+        size_t nn = (size_t)nq * nq + 1;
+        ws->lwork = 8 * nq + 64;
+        ws->Mf = malloc(nn * sizeof(double)), ws->Kf = malloc(nn * sizeof(double));
+        ws->T = malloc(nn * sizeof(double)), ws->Mr = malloc(nn * sizeof(double));
+        ws->Kr = malloc(nn * sizeof(double)), ws->X = malloc(nn * sizeof(double));
+        ws->S = malloc(nn * sizeof(double)), ws->w = malloc((size_t)(nq + 1) * sizeof(double));
+        ws->work = malloc((size_t)ws->lwork * sizeof(double));
+        ws->iwork = malloc((size_t)(5 * nq + 1) * sizeof(int)), ws->ifail = malloc((size_t)(nq + 1) * sizeof(int));
+        if (!ws->Mf || !ws->Kf || !ws->T || !ws->Mr || !ws->Kr || !ws->X || !ws->S || !ws->w || !ws->work ||
+            !ws->iwork || !ws->ifail)
+            st = hd_error_set(err, HD_ESYSTEM, "out of memory in the modal analysis");
+    }
+    if (st != HD_OK) {
+        hd_modes_ws_free(ws);
+        return st;
+    }
+    *out = ws;
+    return HD_OK;
+}
+
+const hd_step_matrices *hd_modes_ws_matrices(const hd_modes_ws *ws) { return &ws->sm; }
+
+/* R = Z^T A Z (k x k) for the family's A (nf x nf), through T = A Z. */
+static void ws_project(hd_modes_ws *ws, int F, const double *A, double *R)
+{
+    int nf = ws->nf[F], k = ws->k[F];
+    const double one = 1, zero = 0;
+    dgemm_("N", "N", &nf, &k, &nf, &one, A, &nf, ws->Z[F], &nf, &zero, ws->T, &nf);
+    dgemm_("T", "N", &k, &k, &nf, &one, ws->Z[F], &nf, ws->T, &nf, &zero, R, &k);
+}
+
+hd_status hd_modes_ws_solve(hd_modes_ws *ws, const hd_frame *fr, hd_field field, int n_want,
+                            hd_modes *out, hd_frame *frozen_out, hd_error *err)
+{
+    const hd_model *m = ws->m;
+    int F = (int)field, nf = ws->nf[F], k = ws->k[F], nq = m->n_q;
+    memset(out, 0, sizeof *out);
+    out->n_q = nq;
+    if (k < 1) return HD_OK;
+    hd_frame frozen = *fr;
+    for (int s = 0; s < m->n_sec; s++) frozen.sec[s].v = frozen.sec[s].a = 0;
+    if (frozen_out) *frozen_out = frozen;
+    hd_assemble_linear(m, &frozen, &ws->sm);
+    /* the family's M and K (symmetric parts of the section blocks, the bodies) */
+    memset(ws->Mf, 0, (size_t)nf * nf * sizeof(double));
+    memset(ws->Kf, 0, (size_t)nf * nf * sizeof(double));
+    for (int s = 0; s < m->n_sec; s++) {
+        const hd_section *sc = &m->sec[s];
+        int n = F ? sc->ny : sc->nu, o = ws->pos[sc->off + (F ? sc->nu : 0)];
+        const double *Ms = F ? ws->sm.My[s] : ws->sm.Mu[s], *Ks = F ? ws->sm.Ky[s] : ws->sm.Ku[s];
+        for (int i = 0; i < n; i++)
+            for (int j = 0; j < n; j++) {
+                ws->Mf[(size_t)(o + j) * nf + o + i] = 0.5 * (Ms[i * n + j] + Ms[j * n + i]);
+                ws->Kf[(size_t)(o + j) * nf + o + i] = 0.5 * (Ks[i * n + j] + Ks[j * n + i]);
+            }
+    }
+    for (int b = 0; b < m->n_body; b++) {
+        int d = hd_model_body_dof(m, b);
+        if (ws->fam[d] != F) continue;
+        int p = ws->pos[d];
+        ws->Mf[(size_t)p * nf + p] = frozen.body_m[b];
+        ws->Kf[(size_t)p * nf + p] = m->body[b].k;
+    }
+    ws_project(ws, F, ws->Kf, ws->Kr);
+    ws_project(ws, F, ws->Mf, ws->Mr);
+    int itype = 1, il = 1, iu = n_want < k ? n_want : k, found = 0, info = 0;
+    double vl = 0, vu = 0, abstol = 2 * DBL_MIN;
+    if (iu < 1) iu = 1;
+    dsygvx_(&itype, "V", "I", "U", &k, ws->Kr, &k, ws->Mr, &k, &vl, &vu, &il, &iu, &abstol, &found, ws->w,
+            ws->X, &k, ws->work, &ws->lwork, ws->iwork, ws->ifail, &info);
+    if (info != 0)
+        return hd_error_set(err, HD_ENUMERIC, "generalized eigenproblem failed (dsygvx info %d)", info);
+    const double one = 1, zero = 0;
+    dgemm_("N", "N", &nf, &found, &k, &one, ws->Z[F], &nf, ws->X, &k, &zero, ws->S, &nf);
+    out->n[F] = found;
+    out->f[F] = malloc((size_t)found * sizeof(double) + 1);
+    out->shape[F] = calloc((size_t)found * nq + 1, sizeof(double));
+    if (!out->f[F] || !out->shape[F]) {
+        hd_modes_free(out);
+        return hd_error_set(err, HD_ESYSTEM, "out of memory in the modal analysis");
+    }
+    for (int j = 0; j < found; j++) {
+        out->f[F][j] = sqrt(fabs(ws->w[j])) / (2 * M_PI);
+        for (int i = 0; i < nf; i++) out->shape[F][(size_t)j * nq + ws->idx[F][i]] = ws->S[(size_t)j * nf + i];
+    }
+    return HD_OK;
 }

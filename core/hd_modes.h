@@ -22,4 +22,33 @@ hd_status hd_modes_compute(const hd_model *m, const hd_frame *fr, int want_shape
                            hd_error *err);
 void hd_modes_free(hd_modes *md);
 
+/* y = M x with the symmetric mass matrix hd_modes_compute uses at frame fr (the section
+ * blocks and the body masses; M does not depend on v and a). sm must hold
+ * hd_assemble_linear(m, fr, sm). x and y are full coordinate vectors (n_q). */
+void hd_modes_mass_times(const hd_model *m, const hd_frame *fr, const hd_step_matrices *sm,
+                         const double *x, double *y);
+
+/* Mass-weighted modal assurance criterion of two shapes, (a'Mb)^2 / ((a'Ma)(b'Mb)), in
+ * [0, 1]: 1 for the same shape (any scale or sign), 0 for M-orthogonal ones; 0 when either
+ * is zero. work holds 2 n_q doubles. */
+double hd_modes_mac(const hd_model *m, const hd_frame *fr, const hd_step_matrices *sm,
+                    const double *a, const double *b, double *work);
+
+/* Repeated analyses of one model (along the trip): the null-space bases of the constraints,
+ * which do not change with time, are computed once, the projections use BLAS and only the
+ * lowest modes are extracted (LAPACK dsygvx). The results agree with hd_modes_compute to
+ * round-off. */
+typedef struct hd_modes_ws hd_modes_ws;
+
+hd_status hd_modes_ws_create(const hd_model *m, hd_modes_ws **ws, hd_error *err);
+void hd_modes_ws_free(hd_modes_ws *ws);
+
+/* The lowest n_want modes of one field (all when n_want exceeds them) with their shapes, at
+ * frame fr frozen (v and a ignored), into out (out->n of the other field is 0; free with
+ * hd_modes_free). If frozen is not NULL it receives the frozen frame; until the next call
+ * hd_modes_ws_matrices(ws) holds that frame's matrices (for hd_modes_mass_times). */
+hd_status hd_modes_ws_solve(hd_modes_ws *ws, const hd_frame *fr, hd_field field, int n_want,
+                            hd_modes *out, hd_frame *frozen, hd_error *err);
+const hd_step_matrices *hd_modes_ws_matrices(const hd_modes_ws *ws);
+
 #endif
