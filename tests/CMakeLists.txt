@@ -39,3 +39,9 @@ set_target_properties(hd_backend_badversion PROPERTIES PREFIX "" LIBRARY_OUTPUT_
 add_test(NAME plugins COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_plugins.sh $<TARGET_FILE:hoistdyn> ${CMAKE_BINARY_DIR}/test_plugins)
 hd_test(analysis_trip)
 target_link_libraries(test_analysis_trip hoistdyn_analysis)
+hd_test(modes_along)
+# the traditional variant, also through the command line
+add_executable(test_traditional test_traditional.c)
+target_link_libraries(test_traditional hd_fixtures hd_ref hoistdyn_core)
+add_test(NAME traditional COMMAND test_traditional $<TARGET_FILE:hoistdyn>)
+hd_test(resonance)
