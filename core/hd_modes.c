@@ -1,6 +1,5 @@
 #include "hd_modes.h"
 
-#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,10 +12,15 @@ void dorgqr_(const int *m, const int *n, const int *k, double *a, const int *lda
 void dsygv_(const int *itype, const char *jobz, const char *uplo, const int *n, double *a,
             const int *lda, double *b, const int *ldb, double *w, double *work, const int *lwork,
             int *info);
-void dsygvx_(const int *itype, const char *jobz, const char *range, const char *uplo, const int *n,
-             double *a, const int *lda, double *b, const int *ldb, const double *vl, const double *vu,
-             const int *il, const int *iu, const double *abstol, int *m, double *w, double *z,
-             const int *ldz, double *work, const int *lwork, int *iwork, int *ifail, int *info);
+void dpotrf_(const char *uplo, const int *n, double *a, const int *lda, int *info);
+void dsygst_(const int *itype, const char *uplo, const int *n, double *a, const int *lda, const double *b,
+             const int *ldb, int *info);
+void dsyevr_(const char *jobz, const char *range, const char *uplo, const int *n, double *a, const int *lda,
+             const double *vl, const double *vu, const int *il, const int *iu, const double *abstol, int *m,
+             double *w, double *z, const int *ldz, int *isuppz, double *work, const int *lwork, int *iwork,
+             const int *liwork, int *info);
+void dtrsm_(const char *side, const char *uplo, const char *transa, const char *diag, const int *m, const int *n,
+            const double *alpha, const double *a, const int *lda, double *b, const int *ldb);
 void dgemm_(const char *ta, const char *tb, const int *m, const int *n, const int *k,
             const double *alpha, const double *a, const int *lda, const double *b, const int *ldb,
             const double *beta, double *c, const int *ldc);
@@ -238,7 +242,7 @@ struct hd_modes_ws {
     int *pos;           /* coordinate -> position in its family */
     double *Z[2];       /* nf x k null-space basis (column-major) */
     double *Mf, *Kf, *T, *Mr, *Kr, *w, *X, *S, *work;
-    int *iwork, *ifail, lwork;
+    int *iwork, *isuppz, lwork, liwork;
 };
 
 void hd_modes_ws_free(hd_modes_ws *ws)
@@ -247,7 +251,7 @@ void hd_modes_ws_free(hd_modes_ws *ws)
     hd_step_matrices_free(&ws->sm, ws->m);
     for (int F = 0; F < 2; F++) free(ws->idx[F]), free(ws->Z[F]);
     free(ws->fam), free(ws->pos), free(ws->Mf), free(ws->Kf), free(ws->T), free(ws->Mr), free(ws->Kr);
-    free(ws->w), free(ws->X), free(ws->S), free(ws->work), free(ws->iwork), free(ws->ifail);
+    free(ws->w), free(ws->X), free(ws->S), free(ws->work), free(ws->iwork), free(ws->isuppz);
     free(ws);
 }
 
@@ -305,15 +309,15 @@ hd_status hd_modes_ws_create(const hd_model *m, hd_modes_ws **out, hd_error *err
     for (int F = 0; F < 2 && st == HD_OK; F++) st = ws_basis(ws, fam, F, err);
     if (st == HD_OK) {
         size_t nn = (size_t)nq * nq + 1;
-        ws->lwork = 8 * nq + 64;
+        ws->lwork = 64 * nq + 64, ws->liwork = 16 * nq + 16;
         ws->Mf = malloc(nn * sizeof(double)), ws->Kf = malloc(nn * sizeof(double));
         ws->T = malloc(nn * sizeof(double)), ws->Mr = malloc(nn * sizeof(double));
         ws->Kr = malloc(nn * sizeof(double)), ws->X = malloc(nn * sizeof(double));
         ws->S = malloc(nn * sizeof(double)), ws->w = malloc((size_t)(nq + 1) * sizeof(double));
         ws->work = malloc((size_t)ws->lwork * sizeof(double));
-        ws->iwork = malloc((size_t)(5 * nq + 1) * sizeof(int)), ws->ifail = malloc((size_t)(nq + 1) * sizeof(int));
+        ws->iwork = malloc((size_t)ws->liwork * sizeof(int)), ws->isuppz = malloc((size_t)(2 * nq + 2) * sizeof(int));
         if (!ws->Mf || !ws->Kf || !ws->T || !ws->Mr || !ws->Kr || !ws->X || !ws->S || !ws->w || !ws->work ||
-            !ws->iwork || !ws->ifail)
+            !ws->iwork || !ws->isuppz)
             st = hd_error_set(err, HD_ESYSTEM, "out of memory in the modal analysis");
     }
     if (st != HD_OK) {
@@ -369,14 +373,21 @@ hd_status hd_modes_ws_solve(hd_modes_ws *ws, const hd_frame *fr, hd_field field,
     }
     ws_project(ws, F, ws->Kf, ws->Kr);
     ws_project(ws, F, ws->Mf, ws->Mr);
-    int itype = 1, il = 1, iu = n_want < k ? n_want : k, found = 0, info = 0;
-    double vl = 0, vu = 0, abstol = 2 * DBL_MIN;
-    if (iu < 1) iu = 1;
-    dsygvx_(&itype, "V", "I", "U", &k, ws->Kr, &k, ws->Mr, &k, &vl, &vu, &il, &iu, &abstol, &found, ws->w,
-            ws->X, &k, ws->work, &ws->lwork, ws->iwork, ws->ifail, &info);
-    if (info != 0)
-        return hd_error_set(err, HD_ENUMERIC, "generalized eigenproblem failed (dsygvx info %d)", info);
-    const double one = 1, zero = 0;
+    /* K x = w M x as in dsygv, with the MRRR solver (all pairs: LAPACK's subset path would
+     * bisect, which is slower at these sizes): M = U^T U, C = U^-T K U^-1, C y = w y,
+     * x = U^-1 y, and the lowest n_want are kept */
+    int itype = 1, il = 1, iu = k, found = 0, info = 0;
+    double vl = 0, vu = 0, abstol = 0, one = 1;
+    dpotrf_("U", &k, ws->Mr, &k, &info);
+    if (info != 0) return hd_error_set(err, HD_ENUMERIC, "mass matrix not positive definite (dpotrf info %d)", info);
+    dsygst_(&itype, "U", &k, ws->Kr, &k, ws->Mr, &k, &info);
+    if (info == 0)
+        dsyevr_("V", "A", "U", &k, ws->Kr, &k, &vl, &vu, &il, &iu, &abstol, &found, ws->w, ws->X, &k, ws->isuppz,
+                ws->work, &ws->lwork, ws->iwork, &ws->liwork, &info);
+    if (info != 0) return hd_error_set(err, HD_ENUMERIC, "symmetric eigenproblem failed (dsyevr info %d)", info);
+    if (found > n_want) found = n_want > 0 ? n_want : 1;
+    dtrsm_("L", "U", "N", "N", &k, &found, &one, ws->Mr, &k, ws->X, &k);
+    const double zero = 0;
     dgemm_("N", "N", &nf, &found, &k, &one, ws->Z[F], &nf, ws->X, &k, &zero, ws->S, &nf);
     out->n[F] = found;
     out->f[F] = malloc((size_t)found * sizeof(double) + 1);

@@ -36,7 +36,7 @@ double hd_modes_mac(const hd_model *m, const hd_frame *fr, const hd_step_matrice
 
 /* Repeated analyses of one model (along the trip): the null-space bases of the constraints,
  * which do not change with time, are computed once, the projections use BLAS and only the
- * lowest modes are extracted (LAPACK dsygvx). The results agree with hd_modes_compute to
+ * lowest modes are extracted (MRRR, LAPACK dsyevr). The results agree with hd_modes_compute to
  * round-off. */
 typedef struct hd_modes_ws hd_modes_ws;
 

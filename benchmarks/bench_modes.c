@@ -1,0 +1,135 @@
+/* bench_modes.c - speed of the natural frequencies along the trip (hd_track_along, what
+ * `hoistdyn modes --along` runs) against one trip simulation of the same hoist: wall time
+ * versus samples and versus model size, the frozen analyses it needed, and the cost of one
+ * analysis. A program, not a test: it only measures and prints.
+ *
+ *   bench_modes [--repeat R] [--threads] [--help]
+ *   --threads keeps the BLAS's own thread count (the CLI sets OpenBLAS to one thread). */
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hd_modes_track.h"
+#include "hd_run.h"
+
+#define MAX_REPEAT 100
+
+extern void openblas_set_num_threads(int n) __attribute__((weak));
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static double median(double *v, int n)
+{
+    qsort(v, (size_t)n, sizeof *v, cmp_double);
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+static void die(const char *what, const hd_error *err)
+{
+    fprintf(stderr, "bench_modes: %s: %s\n", what, err->msg);
+    exit(1);
+}
+
+/* Median wall time of hd_track_along over `repeat` runs; the last result in *out. */
+static double time_along(const hd_hoist *h, int samples, int repeat, hd_track *out)
+{
+    hd_track_opts o;
+    hd_track_default_opts(&o);
+    o.samples = samples;
+    double w[MAX_REPEAT];
+    hd_error err;
+    for (int r = 0; r < repeat; r++) {
+        double t0 = hd_wall_time();
+        if (hd_track_along(h, &o, out, &err) != HD_OK) die("along the trip", &err);
+        w[r] = hd_wall_time() - t0;
+        if (r + 1 < repeat) hd_track_free(out);
+    }
+    return median(w, repeat);
+}
+
+static double time_trip(const hd_hoist *h, int repeat)
+{
+    double w[MAX_REPEAT];
+    hd_error err;
+    for (int r = 0; r < repeat; r++) {
+        hd_run_result res;
+        if (hd_run_trip(h, 0, NULL, NULL, &res, &err) != HD_OK) die("trip", &err);
+        w[r] = res.wall_s;
+        hd_run_result_free(&res);
+    }
+    return median(w, repeat);
+}
+
+static hd_hoist *build(int N, int traditional)
+{
+    hd_scenario sc;
+    hd_scenario_default(&sc);
+    sc.N_u = sc.N_y = N;
+    if (traditional) sc.variant = HD_VARIANT_TRADITIONAL;
+    hd_hoist *h = malloc(sizeof *h);
+    hd_error err;
+    if (!h || hd_hoist_build(h, &sc, 1, &err) != HD_OK) die("build", &err);
+    return h;
+}
+
+int main(int argc, char **argv)
+{
+    static const struct option opts[] = {{"repeat", required_argument, NULL, 'r'},
+                                         {"threads", no_argument, NULL, 'T'},
+                                         {"help", no_argument, NULL, 'h'},
+                                         {NULL, 0, NULL, 0}};
+    int repeat = 5, threads = 0, c;
+    while ((c = getopt_long(argc, argv, "r:h", opts, NULL)) != -1) {
+        if (c == 'r') repeat = atoi(optarg);
+        else if (c == 'T') threads = 1;
+        else {
+            printf("Usage: bench_modes [--repeat R] [--threads]\n");
+            return c == 'h' ? 0 : 2;
+        }
+    }
+    if (repeat < 1 || repeat > MAX_REPEAT) {
+        fprintf(stderr, "bench_modes: --repeat expects 1..%d, got %d\n", MAX_REPEAT, repeat);
+        return 2;
+    }
+    if (!threads && openblas_set_num_threads) openblas_set_num_threads(1);
+    printf("bench_modes: medians of %d runs; BLAS threads: %s\n\n", repeat,
+           threads ? "the library's default" : openblas_set_num_threads ? "1 (OpenBLAS)" : "not OpenBLAS, unchanged");
+
+    hd_hoist *h = build(8, 0);
+    double trip = time_trip(h, repeat < 3 ? repeat : 3);
+    printf("one trip simulation, tensioned, default N = 8 (n_q = %d): %.3f s wall\n\n", h->model.n_q, trip);
+    printf("modes along the trip, tensioned, N = 8, 6 + 6 families, 3 harmonics\n");
+    printf("%8s %10s %10s %8s %12s %12s %10s\n", "samples", "wall_s", "analyses", "kept", "ms/analysis", "crossings",
+           "vs trip");
+    static const int samples[] = {50, 200, 800};
+    for (size_t i = 0; i < sizeof samples / sizeof *samples; i++) {
+        hd_track tr;
+        double w = time_along(h, samples[i], repeat, &tr);
+        printf("%8d %10.4f %10ld %8d %12.3f %12d %9.1f%%\n", samples[i], w, tr.n_analyses, tr.n_points,
+               1e3 * w / tr.n_analyses, tr.n_cross, 100 * w / trip);
+        hd_track_free(&tr);
+    }
+    hd_hoist_free(h);
+    free(h);
+
+    printf("\nmodes along the trip with 200 samples versus model size\n");
+    printf("%10s %4s %6s %10s %10s %12s\n", "variant", "N", "n_q", "wall_s", "analyses", "ms/analysis");
+    for (int trad = 0; trad < 2; trad++)
+        for (int N = 4; N <= 16; N *= 2) {
+            hd_hoist *hn = build(N, trad);
+            hd_track tr;
+            double w = time_along(hn, 200, repeat, &tr);
+            printf("%10s %4d %6d %10.4f %10ld %12.3f\n", trad ? "tradition." : "tensioned", N, hn->model.n_q, w,
+                   tr.n_analyses, 1e3 * w / tr.n_analyses);
+            hd_track_free(&tr);
+            hd_hoist_free(hn);
+            free(hn);
+        }
+    return 0;
+}
