@@ -46,6 +46,7 @@ test-asan: deps
 bench: build
 	./$(BUILD)/benchmarks/bench_trip
 	./$(BUILD)/benchmarks/bench_backends
+	./$(BUILD)/benchmarks/bench_lumped
 	./$(BUILD)/benchmarks/bench_cwt
 
 clean:
