@@ -46,7 +46,15 @@ static void suite(const char *name, const hd_backend_api *api)
 {
     char msg[256];
     printf("-- backend %s (%s, %d-bit)\n", name, api->engine_version(), api->precision());
-    CHECK(api->precision() == 64, "%s: double precision", name);
+    /* a backend named "...-float" is an engine's single-precision build, shown for comparison */
+    size_t len = strlen(name);
+    int single = len > 6 && strcmp(name + len - 6, "-float") == 0;
+    if (single)
+        CHECK(api->precision() == 32, "%s: single precision (a \"-float\" backend)", name);
+    else
+        CHECK(api->precision() == 64, "%s: double precision", name);
+    /* velocities summed over many steps: exact to round-off, i.e. 1e-9 in double, 1e-5 in float */
+    double vtol = single ? 1e-5 : 1e-9;
     double e1 = spring_error(api, 1e-3), e2 = spring_error(api, 2.5e-4);
     CHECK(e1 < 0.05 && e2 < e1 / 3, "%s: spring, 1 Hz, 3 s: max error %.2e at h = 1 ms, %.2e at 0.25 ms (ratio %.1f)",
           name, e1, e2, e1 / e2);
@@ -62,8 +70,9 @@ static void suite(const char *name, const hd_backend_api *api)
     double T = n * h;
     double vz = loads[1] / bodies[0].mass * T, z = 0.5 * loads[1] / bodies[0].mass * T * T;
     double vr = loads[8] / bodies[2].inertia * T;
-    CHECK(tu_rel(s[0].vz, vz) < 1e-9 && tu_rel(s[2].vrot, vr) < 1e-9, "%s: constant force and torque: velocities exact (%.3e, %.3e)",
-          name, tu_rel(s[0].vz, vz), tu_rel(s[2].vrot, vr));
+    CHECK(tu_rel(s[0].vz, vz) < vtol && tu_rel(s[2].vrot, vr) < vtol,
+          "%s: constant force and torque: velocities exact to %.0e (%.3e, %.3e)", name, vtol, tu_rel(s[0].vz, vz),
+          tu_rel(s[2].vrot, vr));
     CHECK(tu_rel(s[0].z, z) < 2 * h / T, "%s: constant force: position within %.1e of F t^2 / 2m (%.2e)", name, 2 * h / T,
           tu_rel(s[0].z, z));
     CHECK(fabs(s[0].rot) < 1e-12 && fabs(s[1].rot) < 1e-12 && fabs(s[2].x) < 1e-12 && fabs(s[2].vx) < 1e-12,
@@ -93,7 +102,9 @@ static void suite(const char *name, const hd_backend_api *api)
     CHECK(api->set_mass(e, 0, bodies[0].mass / 2, 0) == 0, "%s: set_mass accepted", name);
     api->step(e, h, loads, msg, sizeof msg);
     api->get_state(e, s);
-    CHECK(tu_rel(s[0].vz - v0, 2 * loads[1] / bodies[0].mass * h) < 1e-9, "%s: half the mass, twice the acceleration", name);
+    CHECK(tu_rel(s[0].vz - v0, 2 * loads[1] / bodies[0].mass * h) < vtol,
+          "%s: half the mass, twice the acceleration (to %.0e: %.3e)", name, vtol,
+          tu_rel(s[0].vz - v0, 2 * loads[1] / bodies[0].mass * h));
     free(saved), free(a), free(b);
     api->destroy(e);
 }
