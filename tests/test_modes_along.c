@@ -63,7 +63,7 @@ static void longitudinal(const hd_hoist *h, hd_modes_ws *ws)
               "tensioned, l1 = %5.1f m (t = %6.3f s): %.5f %.5f %.5f %.5f Hz vs exact %.5f %.5f %.5f %.5f, "
               "errors %.4f %.4f %.4f %.4f %%", l1s[p], t, a.f[0][0], a.f[0][1], a.f[0][2], a.f[0][3], exact[0],
               exact[1], exact[2], exact[3], 100 * e[0], 100 * e[1], 100 * e[2], 100 * e[3]);
-        CHECK(eb < 1e-9, "  the along-the-trip solver (workspace, dsygvx) agrees to %.1e", eb);
+        CHECK(eb < 1e-9, "  the along-the-trip solver (workspace, dsyevr) agrees to %.1e", eb);
         if (p == 2)
             CHECK((exact[1] - exact[0]) / exact[0] < 0.01 && tu_rel(a.f[0][1] - a.f[0][0], exact[1] - exact[0]) < 0.05,
                   "  mid-trip: the close pair is resolved, gap %.5f Hz vs exact %.5f Hz", a.f[0][1] - a.f[0][0],
