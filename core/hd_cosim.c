@@ -300,7 +300,16 @@ hd_status hd_cosim_advance(hd_cosim *cs, double h, hd_error *err)
         if (!isfinite(res)) break;
         memcpy(r_prev, r, sizeof r);
         memcpy(xt_prev, xt, sizeof xt);
-        iqn_update(cs, x, xt, r, x);
+        double x_next[HD_COSIM_MAX_IF], jump = 0;
+        iqn_update(cs, x, xt, r, x_next);
+        for (int i = 0; i < n; i++) jump = fmax(jump, fabs(x_next[i] - xt[i]));
+        if (!(jump <= 100 * res)) {
+            /* secants built from noise (a single-precision engine) would jump far: forget them
+             * and relax instead */
+            cs->n_cols = 0;
+            for (int i = 0; i < n; i++) x_next[i] = x[i] + 0.3 * r[i];
+        }
+        memcpy(x, x_next, sizeof x_next);
     }
     hd_integrator_restore(&cs->it, &cs->snap);
     cs->api->restore_state(cs->engine, cs->engine_snap);
