@@ -11,7 +11,7 @@
  * 2. veerings: a local minimum of the gap between two neighbouring branches is fitted by the
  *    two-mode model gap(t)^2 = gap_min^2 + rate^2 (t - t*)^2; the Landau-Zener probability
  *    exp(-pi^2 gap_min^2 / rate) (frequencies in Hz) decides whether the families swap
- *    curves at t*; around a swap the two curves are replaced by the uncoupled ones
+ *    curves at t*; around a swap the two curves are pulled towards the uncoupled ones
  *    mean -+ sqrt(gap^2 - gap_min^2) / 2, so that a family's frequency stays continuous.
  * 3. crossings: sign changes of f_k - h f_e between kept analyses, refined by the Illinois
  *    method on fresh frozen analyses matched to the branches of the interval's start. */

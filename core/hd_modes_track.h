@@ -25,7 +25,7 @@ typedef struct {
     int samples;       /* output times, evenly spaced over [0, trip time] (>= 2) */
     int harmonics;     /* crossings with h f_e for h = 1..harmonics (0..HD_TRACK_MAX_HARMONICS) */
     double t_tol;      /* crossing times to this tolerance [s] (> 0) */
-    double dt_max;     /* longest step of the internal march [s]; 0: trip time / 200 */
+    double dt_max;     /* longest step of the internal march [s]; 0: trip time / 150 */
     int diabatic;      /* 1: fast veerings are crossed (default); 0: families never leave a curve */
 } hd_track_opts;
 

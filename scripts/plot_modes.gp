@@ -3,6 +3,7 @@
 #   gnuplot -e "dir='out/modes'" scripts/plot_modes.gp
 #   hoistdyn modes --along --vmax 12,13.66,15 --out out/speeds
 #   gnuplot -e "dir='out/speeds'; vmax='12 13.66 15'" scripts/plot_modes.gp
+# Optional: ymax_u, ymax_y (Hz) set the vertical ranges.
 # Writes DIR/modes.png: the longitudinal (top) and lateral (bottom) mode families with the
 # excitation f_e = v / (2 pi R_d) and its harmonics; the predicted resonances (crossings) are
 # the circles. With one V_max every family has its colour and the harmonics are dashed; with
@@ -19,6 +20,11 @@ nv = words(vmax)
 nU = int(system("head -n 1 ".fa." | tr ',' '\\n' | grep -c '^U'"))
 nY = int(system("head -n 1 ".fa." | tr ',' '\\n' | grep -c '^Y'"))
 nH = int(system("head -n 1 ".fa." | tr ',' '\\n' | grep -c '^fe'"))
+# the excitation's reach sets the longitudinal scale (the traditional system's higher modes
+# climb to hundreds of Hz on the short rope); override with ymax_u / ymax_y
+stats fa using (column(4 + nU + nY + nH)) nooutput
+if (!exists("ymax_u")) ymax_u = 1.25 * STATS_max
+if (!exists("ymax_y")) ymax_y = 0.6
 sel(v, x) = abs(column("vmax_m_s") - v) < 1e-9 * (1 + abs(v)) ? x : NaN
 isfield(c) = strcol("mode")[1:1] eq c
 set terminal pngcairo size 1400,1100 font "DejaVu Sans,11"
@@ -35,7 +41,7 @@ do for [pass = 1:2] {
     fld = pass == 1 ? "U" : "Y"
     nf = pass == 1 ? nU : nY
     set ylabel (pass == 1 ? "longitudinal natural frequency [Hz]" : "lateral natural frequency [Hz]")
-    if (pass == 1) { set yrange [0:*] } else { set yrange [0:0.6] }
+    if (pass == 1) { set yrange [0:ymax_u] } else { set yrange [0:ymax_y] }
     if (nv == 1) {
         v = real(word(vmax, 1))
         plot for [k = 1:nf] fa using "t_s":(sel(v, column(pass == 1 ? cU(k) : cY(k)))) with lines lw 2 title fld.k, \
