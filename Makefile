@@ -48,6 +48,7 @@ bench: build
 	./$(BUILD)/benchmarks/bench_backends
 	./$(BUILD)/benchmarks/bench_lumped
 	./$(BUILD)/benchmarks/bench_cwt
+	./$(BUILD)/benchmarks/bench_modes
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) build-no-engines
