@@ -1,5 +1,7 @@
 #include "cli_common.h"
 
+#include <cJSON.h>
+
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
@@ -101,6 +103,21 @@ void atomic_abort(atomic_file *af)
     if (af->f) fclose(af->f);
     af->f = NULL;
     remove(af->tmp);
+}
+
+int atomic_write_json(const char *dir, const char *name, cJSON *doc)
+{
+    char *text = cJSON_Print(doc);
+    cJSON_Delete(doc);
+    atomic_file af;
+    if (!text || atomic_open(&af, dir, name)) {
+        free(text);
+        return -1;
+    }
+    fputs(text, af.f);
+    fputc('\n', af.f);
+    free(text);
+    return atomic_commit(&af);
 }
 
 int make_dirs(const char *path)

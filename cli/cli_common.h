@@ -57,6 +57,10 @@ int atomic_open(atomic_file *af, const char *dir, const char *name);
 int atomic_commit(atomic_file *af);   /* 0 on success; on failure the temporary is removed */
 void atomic_abort(atomic_file *af);
 
+/* Writes a JSON document (and deletes it) atomically into dir/name; 0 on success. */
+struct cJSON;
+int atomic_write_json(const char *dir, const char *name, struct cJSON *doc);
+
 /* mkdir -p; 0 on success. */
 int make_dirs(const char *path);
 

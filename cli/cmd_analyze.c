@@ -319,17 +319,7 @@ static int write_json(const char *dir, const options *op, const hd_rundir *r, co
     cJSON *chs = cJSON_AddObjectToObject(o, "channels");
     for (int c = 0; c < op->n_channels; c++) cJSON_AddItemToObject(chs, op->channel[c], channel_json(&a[c], ph));
     cJSON_AddItemToObject(o, "fields", fa ? fields_json(fa, b, nb) : cJSON_CreateNull());
-    char *text = cJSON_Print(o);
-    cJSON_Delete(o);
-    atomic_file af;
-    if (!text || atomic_open(&af, dir, "analysis.json")) {
-        free(text);
-        return -1;
-    }
-    fputs(text, af.f);
-    fputc('\n', af.f);
-    free(text);
-    return atomic_commit(&af);
+    return atomic_write_json(dir, "analysis.json", o);
 }
 
 /* ---- the command ------------------------------------------------------------------------ */

@@ -152,17 +152,7 @@ static int write_outputs(const char *dir, const hd_hoist *h, const hd_run_result
                             NULL, field_name, &fn))
         return -1;
     cJSON *rec = run_record(h, r, fields);
-    char *text = cJSON_Print(rec);
-    cJSON_Delete(rec);
-    atomic_file af;
-    if (!text || atomic_open(&af, dir, "run.json")) {
-        free(text);
-        return -1;
-    }
-    fputs(text, af.f);
-    fputc('\n', af.f);
-    free(text);
-    return atomic_commit(&af);
+    return atomic_write_json(dir, "run.json", rec);
 }
 
 static void print_summary(const hd_hoist *h, const hd_run_result *r, const char *dir)

@@ -6,6 +6,7 @@
 #define HD_ERROR_H
 
 #include <stdarg.h>
+#include <stddef.h>
 
 typedef enum {
     HD_OK = 0,
@@ -21,6 +22,14 @@ typedef struct {
 
 /* Records a formatted message (printf style) and returns status. err may be NULL. */
 hd_status hd_error_set(hd_error *err, hd_status status, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
+/* Appends printf-style text to the NUL-terminated string in buf (of size bytes), cutting it
+ * at the end of buf; for building messages piece by piece. */
+void hd_strappend(char *buf, size_t size, const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 3, 4)))
 #endif

@@ -191,37 +191,20 @@ static int value_ok(const hd_scenario_key *key, double x)
     return in_range(key, x);
 }
 
-/* Appends printf-style text to the NUL-terminated string in buf. */
-static void append(char *buf, size_t size, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 3, 4)))
-#endif
-    ;
-
-static void append(char *buf, size_t size, const char *fmt, ...)
-{
-    size_t len = strlen(buf);
-    if (len + 1 >= size)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(buf + len, size - len, fmt, ap);
-    va_end(ap);
-}
 
 static void append_range(const hd_scenario_key *key, char *buf, size_t size)
 {
     unsigned r = key->range;
     int lo = (r & HD_RANGE_LO) != 0, hi = (r & HD_RANGE_HI) != 0;
     if (lo && hi && key->type == HD_KEY_INT)
-        append(buf, size, " in %g..%g", key->lo, key->hi);
+        hd_strappend(buf, size, " in %g..%g", key->lo, key->hi);
     else if (lo && hi)
-        append(buf, size, " in %c%g, %g%c", (r & HD_RANGE_LO_OPEN) ? '(' : '[', key->lo,
+        hd_strappend(buf, size, " in %c%g, %g%c", (r & HD_RANGE_LO_OPEN) ? '(' : '[', key->lo,
                key->hi, (r & HD_RANGE_HI_OPEN) ? ')' : ']');
     else if (lo)
-        append(buf, size, " %s %g", (r & HD_RANGE_LO_OPEN) ? ">" : ">=", key->lo);
+        hd_strappend(buf, size, " %s %g", (r & HD_RANGE_LO_OPEN) ? ">" : ">=", key->lo);
     else if (hi)
-        append(buf, size, " %s %g", (r & HD_RANGE_HI_OPEN) ? "<" : "<=", key->hi);
+        hd_strappend(buf, size, " %s %g", (r & HD_RANGE_HI_OPEN) ? "<" : "<=", key->hi);
 }
 
 void hd_scenario_key_expected(const hd_scenario_key *key, char *buf, size_t size)
@@ -232,18 +215,18 @@ void hd_scenario_key_expected(const hd_scenario_key *key, char *buf, size_t size
     switch (key->type) {
     case HD_KEY_DOUBLE:
     case HD_KEY_INT:
-        append(buf, size, "%s", key->type == HD_KEY_INT ? "an integer" : "a number");
+        hd_strappend(buf, size, "%s", key->type == HD_KEY_INT ? "an integer" : "a number");
         append_range(key, buf, size);
         break;
     case HD_KEY_BOOL:
-        append(buf, size, "true or false");
+        hd_strappend(buf, size, "true or false");
         break;
     case HD_KEY_ENUM: {
         size_t n = count_names(key);
         if (n > 2)
-            append(buf, size, "one of ");
+            hd_strappend(buf, size, "one of ");
         for (size_t i = 0; i < n; i++)
-            append(buf, size, "%s\"%s\"", i == 0 ? "" : (n == 2 ? " or " : ", "), key->names[i]);
+            hd_strappend(buf, size, "%s\"%s\"", i == 0 ? "" : (n == 2 ? " or " : ", "), key->names[i]);
         break;
     }
     }

@@ -20,22 +20,6 @@
 
 /* ---- messages ---------------------------------------------------------------------------- */
 
-static void append(char *buf, size_t size, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 3, 4)))
-#endif
-    ;
-
-static void append(char *buf, size_t size, const char *fmt, ...)
-{
-    size_t len = strlen(buf);
-    if (len + 1 >= size)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(buf + len, size - len, fmt, ap);
-    va_end(ap);
-}
 
 /* Copies at most 40 bytes of s, replacing control characters, so that a message stays on one
  * line and short. */
@@ -46,7 +30,7 @@ static void append_quoted(char *buf, size_t size, const char *s)
     for (; n < 40 && s[n]; n++)
         tmp[n] = (iscntrl((unsigned char)s[n]) || s[n] == '"') ? '?' : s[n];
     tmp[n] = '\0';
-    append(buf, size, "\"%s%s\"", tmp, s[n] ? "..." : "");
+    hd_strappend(buf, size, "\"%s%s\"", tmp, s[n] ? "..." : "");
 }
 
 /* What a JSON value is, for "got ..." in messages. */
@@ -56,19 +40,19 @@ static void describe(const cJSON *item, char *buf, size_t size)
     if (cJSON_IsNumber(item)) {
         hd_scenario_format_number(buf, size, item->valuedouble);
     } else if (cJSON_IsString(item) && item->valuestring[0] == '\0') {
-        append(buf, size, "an empty string");
+        hd_strappend(buf, size, "an empty string");
     } else if (cJSON_IsString(item)) {
-        append(buf, size, "a string (");
+        hd_strappend(buf, size, "a string (");
         append_quoted(buf, size, item->valuestring);
-        append(buf, size, ")");
+        hd_strappend(buf, size, ")");
     } else if (cJSON_IsBool(item)) {
-        append(buf, size, "%s", cJSON_IsTrue(item) ? "true" : "false");
+        hd_strappend(buf, size, "%s", cJSON_IsTrue(item) ? "true" : "false");
     } else if (cJSON_IsNull(item)) {
-        append(buf, size, "null");
+        hd_strappend(buf, size, "null");
     } else if (cJSON_IsArray(item)) {
-        append(buf, size, "an array");
+        hd_strappend(buf, size, "an array");
     } else {
-        append(buf, size, "an object");
+        hd_strappend(buf, size, "an object");
     }
 }
 
@@ -133,7 +117,7 @@ static hd_status unknown_group(const char *group, const char *origin, hd_error *
     for (size_t i = 0; i < n; i++) {
         if (i > 0 && strcmp(k[i].group, k[i - 1].group) == 0)
             continue; /* groups are contiguous in the table */
-        append(list, sizeof list, "%s%s", i ? ", " : "", k[i].group);
+        hd_strappend(list, sizeof list, "%s%s", i ? ", " : "", k[i].group);
         if (!hint[0] && is_close(group, k[i].group))
             snprintf(hint, sizeof hint, "; did you mean \"%s\"?", k[i].group);
     }
@@ -154,7 +138,7 @@ static hd_status unknown_key(const char *group, const char *name, const char *or
     for (size_t i = 0; i < n; i++) {
         if (strcmp(k[i].group, group) != 0)
             continue;
-        append(list, sizeof list, "%s%s", list[0] ? ", " : "", k[i].name);
+        hd_strappend(list, sizeof list, "%s%s", list[0] ? ", " : "", k[i].name);
         if (!hint[0] && is_close(name, k[i].name))
             snprintf(hint, sizeof hint, "; did you mean \"%s.%s\"?", group, k[i].name);
     }
@@ -297,7 +281,7 @@ static hd_status syntax_error(const char *json, const char *where, const char *o
                             "(a missing '}', ']' or '\"'?)", origin, line, column);
     char near[64] = "";
     size_t n = strcspn(where, "\r\n");
-    append(near, sizeof near, "%.*s%s", (int)(n > 24 ? 24 : n), where, n > 24 ? "..." : "");
+    hd_strappend(near, sizeof near, "%.*s%s", (int)(n > 24 ? 24 : n), where, n > 24 ? "..." : "");
     return hd_error_set(err, HD_EINPUT, "%s: invalid JSON at line %d, column %ld, near \"%s\"",
                         origin, line, column, near);
 }
