@@ -82,6 +82,13 @@ static double dot(const double *a, const double *b, int n)
     return s;
 }
 
+/* y += a x; restrict lets the compiler keep y in registers and vectorise (y is a block of the
+ * step matrices, x a quadrature table: they never overlap). */
+static void axpy(double a, const double *restrict x, int n, double *restrict y)
+{
+    for (int i = 0; i < n; i++) y[i] += a * x[i];
+}
+
 void hd_assemble_nonlinear(const hd_model *m, const hd_frame *fr, const double *q,
                            int want_tangent, hd_step_matrices *sm)
 {
@@ -99,19 +106,15 @@ void hd_assemble_nonlinear(const hd_model *m, const hd_frame *fr, const double *
             double Y = dot(dY, qy, ny);
             if (Y == 0.0) continue;  /* no lateral slope here: no coupling */
             double U = dot(dU, qu, nu), w = sc->qw[gq];
-            double au = w * 0.5 * c2 * Y * Y, ay = w * (c2 * U * Y + c3 * Y * Y * Y);
-            for (int i = 0; i < nu; i++) fu[i] += au * dU[i];
-            for (int i = 0; i < ny; i++) fy[i] += ay * dY[i];
+            axpy(w * 0.5 * c2 * Y * Y, dU, nu, fu);
+            axpy(w * (c2 * U * Y + c3 * Y * Y * Y), dY, ny, fy);
             if (!want_tangent) continue;
             double kuy = w * c2 * Y, kyy = w * (c2 * U + 3 * c3 * Y * Y);
-            for (int i = 0; i < nu; i++)
-                for (int j = 0; j < ny; j++) {
-                    double v = kuy * dU[i] * dY[j];
-                    Kn[i * ns + nu + j] += v;
-                    Kn[(nu + j) * ns + i] += v;
-                }
-            for (int i = 0; i < ny; i++)
-                for (int j = 0; j < ny; j++) Kn[(nu + i) * ns + nu + j] += kyy * dY[i] * dY[j];
+            for (int i = 0; i < nu; i++) axpy(kuy * dU[i], dY, ny, Kn + i * ns + nu);
+            for (int i = 0; i < ny; i++) {
+                axpy(kuy * dY[i], dU, nu, Kn + (nu + i) * ns);
+                axpy(kyy * dY[i], dY, ny, Kn + (nu + i) * ns + nu);
+            }
         }
     }
 }
