@@ -8,7 +8,7 @@ JOBS ?= 2
 BUILD ?= build
 ASAN_BUILD ?= build-asan
 
-.PHONY: all deps build run test test-asan test-no-engines bench clean
+.PHONY: all deps build run test test-asan test-no-engines bench studies clean
 
 all: build
 
@@ -49,6 +49,9 @@ bench: build
 	./$(BUILD)/benchmarks/bench_lumped
 	./$(BUILD)/benchmarks/bench_cwt
 	./$(BUILD)/benchmarks/bench_modes
+
+studies: build
+	bash scripts/paper_studies.sh
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) build-no-engines

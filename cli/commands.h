@@ -7,5 +7,6 @@ int cmd_modes(int argc, char **argv);
 int cmd_backends(int argc, char **argv);
 int cmd_compare(int argc, char **argv);
 int cmd_analyze(int argc, char **argv);
+int cmd_sweep(int argc, char **argv);
 
 #endif

@@ -17,7 +17,9 @@ static void usage(FILE *f)
             "           map (--along, --vmax), mode shapes (--shapes)\n"
             "  backends the rigid-body backends available (native, native-cosim, plugins)\n"
             "  compare  one scenario on several backends against the native DAE, with orders\n"
-            "  analyze  spectra, wavelet scalograms, envelopes, dangerous sections, Q and S of a run\n\n"
+            "  analyze  spectra, wavelet scalograms, envelopes, dangerous sections, Q and S of a run\n"
+            "  sweep    one scenario key over a list or range of values, every run analysed, one\n"
+            "           CSV row per value (the paper's damping sweep, benchmark campaigns)\n\n"
             "  hoistdyn COMMAND --help   options of a command\n"
             "  hoistdyn --version        version\n");
 }
@@ -46,6 +48,7 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "backends")) return cmd_backends(argc - 1, argv + 1);
     if (!strcmp(cmd, "compare")) return cmd_compare(argc - 1, argv + 1);
     if (!strcmp(cmd, "analyze")) return cmd_analyze(argc - 1, argv + 1);
-    fprintf(stderr, "hoistdyn: unknown command '%s' (commands: run, modes, backends, compare, analyze; see hoistdyn --help)\n", cmd);
+    if (!strcmp(cmd, "sweep")) return cmd_sweep(argc - 1, argv + 1);
+    fprintf(stderr, "hoistdyn: unknown command '%s' (commands: run, modes, backends, compare, analyze, sweep; see hoistdyn --help)\n", cmd);
     return EXIT_USAGE;
 }
