@@ -5,7 +5,7 @@ f = dir."/timeseries.csv"
 set datafile separator ","
 set terminal pngcairo size 1400,1100 font "DejaVu Sans,11"
 set output dir."/response.png"
-set multiplot layout 3,1 title "hoistdyn run: ".dir
+set multiplot layout 3,1 title "hoistdyn run: ".dir noenhanced
 set grid
 set key outside right top
 set xlabel "t [s]"
