@@ -132,6 +132,8 @@ static cJSON *run_record(const hd_hoist *h, const hd_run_result *r, int fields)
     }
     double tmin, ratio = traction_ratio(r, &tmin);
     cJSON_AddNumberToObject(sum, "max_drum_tension_ratio", ratio);
+    cJSON_AddNumberToObject(sum, "traction_limit", hd_scenario_traction_limit(&h->sc));
+    cJSON_AddBoolToObject(sum, "traction_ok", ratio <= hd_scenario_traction_limit(&h->sc));
     cJSON_AddNumberToObject(sum, "min_drum_tension_N", tmin);
     cJSON *files = cJSON_AddArrayToObject(o, "files");
     cJSON_AddItemToArray(files, cJSON_CreateString("timeseries.csv"));
@@ -174,7 +176,11 @@ static void print_summary(const hd_hoist *h, const hd_run_result *r, const char 
         if (!isnan(v)) printf("  max |%s| = %.4g at t = %.2f s\n", summary_channels[k], v, t);
     }
     double tmin, ratio = traction_ratio(r, &tmin);
-    printf("  drum: min rope tension %.4g N, max tension ratio T_tight/T_slack %.4f\n", tmin, ratio);
+    double limit = hd_scenario_traction_limit(&h->sc);
+    printf("  drum: min rope tension %.4g N, max tension ratio T_tight/T_slack %.4f, traction limit %.4f"
+           " (mu = %g, wrap %g deg): %s\n",
+           tmin, ratio, limit, h->sc.mu, h->sc.wrap_deg, ratio <= limit ? "no slip" : "THE ROPES SLIP");
+    if (tmin <= 0) printf("  warning: a rope goes slack at the drum (tension %.4g N)\n", tmin);
     printf("  results in %s/\n", dir);
 }
 

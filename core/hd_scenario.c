@@ -87,6 +87,10 @@ static const hd_scenario_key keys[] = {
         0.002, "m", "longitudinal drum excitation e_u = runout_u sin(phi)"),
     DBL("drum", "runout_y", runout_y, RANGE(HD_RANGE_LO | HD_RANGE_HI | HD_RANGE_HI_OPEN, 0, 0.1),
         0.002, "m", "lateral drum excitation e_y = runout_y cos(phi)"),
+    DBL("drum", "mu", mu, RANGE(HD_RANGE_LO | HD_RANGE_LO_OPEN | HD_RANGE_HI, 0, 1), 0.2, "-",
+        "friction coefficient of the ropes on the drum liner (traction check only)"),
+    DBL("drum", "wrap_deg", wrap_deg, RANGE(HD_RANGE_LO | HD_RANGE_LO_OPEN | HD_RANGE_HI, 0, 360), 180, "deg",
+        "wrap angle of the ropes on the drum (traction check only)"),
 
     DBL("environment", "g", g, POSITIVE, 9.81, "m/s^2", "gravitational acceleration"),
 
@@ -328,6 +332,8 @@ double hd_scenario_J_p(const hd_scenario *sc)
 {
     return sc->J_p > 0 ? sc->J_p : sc->m_p * sc->r_p * sc->r_p / 2;
 }
+
+double hd_scenario_traction_limit(const hd_scenario *sc) { return exp(sc->mu * sc->wrap_deg * HD_PI / 180); }
 
 double hd_scenario_loop_length(const hd_scenario *sc)
 {

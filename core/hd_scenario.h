@@ -53,6 +53,8 @@ typedef struct {
     double R_d;           /* drum.R_d [m] drum radius (2.25) */
     double runout_u;      /* drum.runout_u [m] longitudinal excitation amplitude (0.002) */
     double runout_y;      /* drum.runout_y [m] lateral excitation amplitude (0.002) */
+    double mu;            /* drum.mu [-] rope-liner friction coefficient for the traction check (0.2) */
+    double wrap_deg;      /* drum.wrap_deg [deg] wrap angle of the ropes on the drum (180) */
 
     /* environment */
     double g;             /* environment.g [m/s^2] (9.81) */
@@ -101,6 +103,7 @@ double hd_scenario_rho_section(const hd_scenario *sc);   /* rho * n_ropes */
 double hd_scenario_EA_section(const hd_scenario *sc);    /* n_ropes * E * pi d^2 / 4 */
 double hd_scenario_J_p(const hd_scenario *sc);           /* J_p or the solid disc value */
 double hd_scenario_loop_length(const hd_scenario *sc);   /* l1_initial + l2_initial */
+double hd_scenario_traction_limit(const hd_scenario *sc); /* exp(mu * wrap): largest T_tight / T_slack without slip */
 
 /* ---- The key table --------------------------------------------------------------------
  * One description of every key (name, type, field, range, unit, default, doc) drives the

@@ -122,7 +122,7 @@ static void test_key_table(tally *t)
             if (strcmp(k[j].group, k[i].group) == 0 && strcmp(k[i - 1].group, k[i].group) != 0)
                 contiguous = 0;
     }
-    CHECK(t, n == 37, "the table has 37 keys (%zu)", n);
+    CHECK(t, n == 39, "the table has 39 keys (%zu)", n);
     CHECK(t, defaults_ok, "every default is inside its key's range");
     CHECK(t, unique, "every key is found by group and name, no duplicates");
     CHECK(t, documented, "every key has a unit and a doc line");
