@@ -213,6 +213,13 @@ else
     fail "run.json: no \"max_constraint_residual_m\""
 fi
 
+# the traction check: the base case does not slip with mu = 0.2 over 180 degrees
+if grep -q '"traction_limit":[[:space:]]*1.874' "$good/run.json" && grep -q '"traction_ok":[[:space:]]*true' "$good/run.json"; then
+    ok "run.json: traction limit exp(0.2 pi) = 1.874 and no slip"
+else
+    fail "run.json: traction check missing or wrong"
+fi
+
 # ---- 4. --print-scenario round trip ------------------------------------------------------
 
 roundtrip() { # roundtrip DESCRIPTION ARGS...
