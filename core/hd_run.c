@@ -82,7 +82,6 @@ static hd_status run_loop(stepper *sp, int want_fields, double t_stop, hd_progre
     hd_status st = alloc_result(h, want_fields, intervals, res, err);
     double *work = malloc(2 * HD_BASIS_MAX * sizeof(double));
     if (st == HD_OK && !work) st = hd_error_set(err, HD_ESYSTEM, "out of memory");
-    double t0 = hd_wall_time();
     for (int k = 0; st == HD_OK && k <= intervals; k++) {
         for (int j = 0; k > 0 && j < substeps && st == HD_OK; j++) st = step_once(sp, res->h, err);
         if (st != HD_OK) break;
@@ -97,7 +96,6 @@ static hd_status run_loop(stepper *sp, int want_fields, double t_stop, hd_progre
         }
         if (progress) progress(ctx, sp->it->t, res->t_end);
     }
-    res->wall_s = hd_wall_time() - t0;
     res->stats = sp->it->stats;
     res->factorizations = sp->it->ls.n_factor;
     res->refactorizations = sp->it->ls.n_refactor;

@@ -30,3 +30,22 @@ hd_status fx_hanging_build(fx_hanging *fx, int N_u, int N_y, int with_slope, hd_
     hd_model_set_kinematics(m, hanging_kinematics, fx);
     return hd_model_finalize(m, err);
 }
+
+void fx_undamped_scenario(hd_scenario *sc)
+{
+    hd_scenario_default(sc);
+    sc->runout_u = sc->runout_y = 0;
+    sc->c_u = sc->c_y = sc->c_c = sc->c_p = 0;
+}
+
+double fx_time_at_l1(const hd_hoist *h, double l1)
+{
+    double a = 0, b = hd_hoist_trip_time(h), want = h->sc.l1_initial - l1;
+    for (int it = 0; it < 200 && b - a > 1e-12; it++) {
+        double m = 0.5 * (a + b), s;
+        hd_profile_eval(&h->prof, m, &s, NULL, NULL);
+        if (s < want) a = m;
+        else b = m;
+    }
+    return 0.5 * (a + b);
+}

@@ -3,6 +3,7 @@
 #ifndef FIXTURES_H
 #define FIXTURES_H
 
+#include "hd_hoist.h"
 #include "hd_model.h"
 
 /* One lifting section of length l hanging from a fixed top (u = y = 0 at xi = 0), with a
@@ -15,5 +16,12 @@ typedef struct {
 } fx_hanging;
 
 hd_status fx_hanging_build(fx_hanging *fx, int N_u, int N_y, int with_slope, hd_error *err);
+
+/* The base case with nothing that dissipates or drives: no drum runout, no rope, guide or
+ * cylinder damping (energy and known-solution tests). */
+void fx_undamped_scenario(hd_scenario *sc);
+
+/* The time at which the left lifting rope is l1 long (s(t) = l1_initial - l1 is monotone). */
+double fx_time_at_l1(const hd_hoist *h, double l1);
 
 #endif

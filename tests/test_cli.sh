@@ -4,27 +4,8 @@
 # Usage: test_cli.sh /path/to/hoistdyn        Needs only bash, coreutils and grep.
 set -u
 
-B=${1:?usage: test_cli.sh /path/to/hoistdyn}
-if [ ! -x "$B" ]; then
-    echo "FAIL: $B is not an executable"
-    echo "0 passed, 1 failed"
-    exit 1
-fi
-
-tmp=$(mktemp -d) || exit 1
-trap 'rm -rf "$tmp"' EXIT
-cd "$tmp" || exit 1
-
-passed=0
-failed=0
-ok()   { echo "ok  : $*"; passed=$((passed + 1)); }
-fail() { echo "FAIL: $*"; failed=$((failed + 1)); }
-
-# Runs hoistdyn with the given arguments; sets rc, and leaves stdout/stderr in out.txt / err.txt.
-run() {
-    "$B" "$@" >"$tmp/out.txt" 2>"$tmp/err.txt"
-    rc=$?
-}
+# shellcheck source=harness.sh
+. "$(dirname "$0")/harness.sh"
 first_err() { head -n 1 "$tmp/err.txt"; }
 
 # ---- 1. help, version, usage errors -------------------------------------------------------
@@ -272,5 +253,4 @@ else
     fail "modes --csv: exit $rc, $(head -n 1 "$tmp/modes.csv" 2>&1)"
 fi
 
-echo "$passed passed, $failed failed"
-[ $failed -eq 0 ]
+finish

@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "fixtures.h"
 #include "hd_hoist.h"
 #include "hd_integrator.h"
 #include "hd_modes.h"
@@ -45,9 +46,7 @@ static double drift(hd_hoist *h, const double *q0, double rho_inf, double step, 
 int main(void)
 {
     hd_scenario sc;
-    hd_scenario_default(&sc);
-    sc.runout_u = sc.runout_y = 0;
-    sc.c_u = sc.c_y = sc.c_c = sc.c_p = 0;
+    fx_undamped_scenario(&sc);
     hd_hoist h;
     hd_error err;
     REQUIRE_OK(hd_hoist_build(&h, &sc, 1, &err), err);

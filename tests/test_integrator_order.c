@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fixtures.h"
 #include "hd_hoist.h"
 #include "hd_integrator.h"
 #include "hd_modes.h"
@@ -50,9 +51,7 @@ static double run_error(hd_hoist *h, const hd_modes *md, const double *amp, doub
 int main(void)
 {
     hd_scenario sc;
-    hd_scenario_default(&sc);
-    sc.runout_u = sc.runout_y = 0;
-    sc.c_u = sc.c_y = sc.c_c = sc.c_p = 0;
+    fx_undamped_scenario(&sc);
     hd_hoist h;
     hd_error err;
     REQUIRE_OK(hd_hoist_build(&h, &sc, 1, &err), err);

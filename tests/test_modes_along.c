@@ -12,24 +12,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fixtures.h"
 #include "hd_hoist.h"
 #include "hd_modes.h"
 #include "hd_modes_track.h"
 #include "hd_ref.h"
 #include "test_util.h"
-
-/* The time at which the left lifting rope is l1 long (s(t) = l1_initial - l1 is monotone). */
-static double time_at_l1(const hd_hoist *h, double l1)
-{
-    double a = 0, b = hd_hoist_trip_time(h), want = h->sc.l1_initial - l1;
-    for (int it = 0; it < 200 && b - a > 1e-12; it++) {
-        double m = 0.5 * (a + b), s;
-        hd_profile_eval(&h->prof, m, &s, NULL, NULL);
-        if (s < want) a = m;
-        else b = m;
-    }
-    return 0.5 * (a + b);
-}
 
 /* ---- 1. longitudinal, exact ------------------------------------------------------------ */
 
@@ -38,7 +26,7 @@ static void longitudinal(const hd_hoist *h, hd_modes_ws *ws)
     static const double l1s[5] = {853, 600, 441.5, 200, 30};
     double worst = 0;
     for (int p = 0; p < 5; p++) {
-        double t = time_at_l1(h, l1s[p]);
+        double t = fx_time_at_l1(h, l1s[p]);
         hd_frame fr;
         h->model.kinematics(h->model.kin_ctx, t, &fr);
         hd_modes a, b;
@@ -139,7 +127,7 @@ static void lateral(const hd_hoist *h)
     static const double l1s[2] = {853, 600};
     double rho = h->rho, g = sc->g, T_p = 0.5 * (sc->m_p * g + sc->F_T);
     for (int p = 0; p < 2; p++) {
-        double t = time_at_l1(h, l1s[p]), l[4];
+        double t = fx_time_at_l1(h, l1s[p]), l[4];
         hd_hoist_lengths(h, t, l);
         hd_frame fr;
         h->model.kinematics(h->model.kin_ctx, t, &fr);

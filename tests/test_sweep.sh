@@ -6,26 +6,8 @@
 # Usage: test_sweep.sh /path/to/hoistdyn        Needs only bash, coreutils, grep and awk.
 set -u
 
-B=${1:?usage: test_sweep.sh /path/to/hoistdyn}
-if [ ! -x "$B" ]; then
-    echo "FAIL: $B is not an executable"
-    echo "0 passed, 1 failed"
-    exit 1
-fi
-
-tmp=$(mktemp -d) || exit 1
-trap 'rm -rf "$tmp"' EXIT
-cd "$tmp" || exit 1
-
-passed=0
-failed=0
-ok()   { echo "ok  : $*"; passed=$((passed + 1)); }
-fail() { echo "FAIL: $*"; failed=$((failed + 1)); }
-
-run() {
-    "$B" "$@" >"$tmp/out.txt" 2>"$tmp/err.txt"
-    rc=$?
-}
+# shellcheck source=harness.sh
+. "$(dirname "$0")/harness.sh"
 first_err() { head -n 1 "$tmp/err.txt" | cut -c1-200; }
 
 # A short trip (l1 from 853 to 500 m) on a coarse grid: about half a second per run.
@@ -145,5 +127,4 @@ else
     fail "a failing run: exit $rc, folder $([ -e failing ] && echo created || echo absent), '$(first_err)'"
 fi
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

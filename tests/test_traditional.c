@@ -14,23 +14,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "fixtures.h"
 #include "hd_hoist.h"
 #include "hd_modes.h"
 #include "hd_modes_track.h"
 #include "hd_ref.h"
 #include "test_util.h"
-
-static double time_at_l1(const hd_hoist *h, double l1)
-{
-    double a = 0, b = hd_hoist_trip_time(h), want = h->sc.l1_initial - l1;
-    for (int it = 0; it < 200 && b - a > 1e-12; it++) {
-        double m = 0.5 * (a + b), s;
-        hd_profile_eval(&h->prof, m, &s, NULL, NULL);
-        if (s < want) a = m;
-        else b = m;
-    }
-    return 0.5 * (a + b);
-}
 
 static int cmp_double(const void *a, const void *b)
 {
@@ -73,7 +62,7 @@ static void frequencies(const hd_hoist *h, const hd_hoist *ht)
     static const double l1s[5] = {853, 600, 441.5, 200, 30};
     double worst = 0;
     for (int p = 0; p < 5; p++) {
-        double t = time_at_l1(h, l1s[p]), l[4], f[4], ft[4], ex[8], loop[4];
+        double t = fx_time_at_l1(h, l1s[p]), l[4], f[4], ft[4], ex[8], loop[4];
         hd_hoist_lengths(h, t, l);
         double m1 = h->sc.m_c1 + h->rho * l[1], m2 = h->sc.m_c2 + h->rho * l[2];
         if (first_frequencies(h, t, 4, f) || first_frequencies(ht, t, 4, ft) ||
