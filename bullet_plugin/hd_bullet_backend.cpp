@@ -39,7 +39,7 @@
 #include <new>
 
 extern "C" {
-#include "hd_backend.h"
+#include "hoistdyn/hd_backend.h"
 }
 
 #ifndef HD_BULLET_NAME

@@ -9,7 +9,9 @@
 #include "cli_common.h"
 #include "commands.h"
 #include "hd_registry.h"
+#include "hd_result.h"
 #include "hd_run.h"
+#include "hd_traction.h"
 
 static void usage(FILE *f)
 {
@@ -63,35 +65,15 @@ static int field_name(int k, char *buf, int len, const void *ctx)
     return 0;
 }
 
-/* Largest absolute value (and where) of one channel. */
+/* Largest absolute value (and where) of one channel; NAN when the run has no such channel. */
 static double channel_max(const hd_run_result *r, const char *name, double *t_at)
 {
-    int c = hd_observe_find(&r->ch, name);
-    double m = 0;
-    if (c < 0) return NAN;
-    for (int k = 0; k < r->n_samples; k++) {
-        double v = fabs(r->series[(size_t)k * r->ch.n + c]);
-        if (v > m) {
-            m = v;
-            if (t_at) *t_at = r->series[(size_t)k * r->ch.n];
-        }
-    }
+    hd_channel_view c, t;
+    if (hd_result_channel(r, name, &c) || hd_result_channel(r, "t", &t)) return NAN;
+    int k;
+    double m = hd_channel_max_abs(&c, &k);
+    if (t_at) *t_at = hd_channel_at(&t, k);
     return m;
-}
-
-static double traction_ratio(const hd_run_result *r, double *min_tension)
-{
-    int a = hd_observe_find(&r->ch, "T_drum_left"), b = hd_observe_find(&r->ch, "T_drum_right");
-    double worst = 0;
-    *min_tension = INFINITY;
-    for (int k = 0; k < r->n_samples; k++) {
-        double x = r->series[(size_t)k * r->ch.n + a], y = r->series[(size_t)k * r->ch.n + b];
-        double ratio = x > y ? x / y : y / x;
-        if (ratio > worst) worst = ratio;
-        if (x < *min_tension) *min_tension = x;
-        if (y < *min_tension) *min_tension = y;
-    }
-    return worst;
 }
 
 static const char *summary_channels[] = {"C1_U_dyn", "C2_U_dyn", "P_U_dyn", "C1_Y", "C2_Y", "P_theta_dyn"};
@@ -130,11 +112,15 @@ static cJSON *run_record(const hd_hoist *h, const hd_run_result *r, int fields)
             cJSON_AddNumberToObject(sum, key, v);
         }
     }
-    double tmin, ratio = traction_ratio(r, &tmin);
-    cJSON_AddNumberToObject(sum, "max_drum_tension_ratio", ratio);
-    cJSON_AddNumberToObject(sum, "traction_limit", hd_scenario_traction_limit(&h->sc));
-    cJSON_AddBoolToObject(sum, "traction_ok", ratio <= hd_scenario_traction_limit(&h->sc));
-    cJSON_AddNumberToObject(sum, "min_drum_tension_N", tmin);
+    hd_traction tr;
+    hd_traction_check(r, hd_scenario_traction_limit(&h->sc), &tr);
+    /* a slack rope's ratio is infinite: JSON has no infinity, so null there, and slack says why */
+    if (isfinite(tr.ratio)) cJSON_AddNumberToObject(sum, "max_drum_tension_ratio", tr.ratio);
+    else cJSON_AddNullToObject(sum, "max_drum_tension_ratio");
+    cJSON_AddNumberToObject(sum, "traction_limit", tr.limit);
+    cJSON_AddBoolToObject(sum, "traction_ok", tr.ok);
+    cJSON_AddBoolToObject(sum, "drum_rope_slack", tr.slack);
+    cJSON_AddNumberToObject(sum, "min_drum_tension_N", tr.min_tension);
     cJSON *files = cJSON_AddArrayToObject(o, "files");
     cJSON_AddItemToArray(files, cJSON_CreateString("timeseries.csv"));
     if (fields) cJSON_AddItemToArray(files, cJSON_CreateString("fields.csv"));
@@ -175,12 +161,14 @@ static void print_summary(const hd_hoist *h, const hd_run_result *r, const char 
         double t = 0, v = channel_max(r, summary_channels[k], &t);
         if (!isnan(v)) printf("  max |%s| = %.4g at t = %.2f s\n", summary_channels[k], v, t);
     }
-    double tmin, ratio = traction_ratio(r, &tmin);
-    double limit = hd_scenario_traction_limit(&h->sc);
+    hd_traction tr;
+    hd_traction_check(r, hd_scenario_traction_limit(&h->sc), &tr);
     printf("  drum: min rope tension %.4g N, max tension ratio T_tight/T_slack %.4f, traction limit %.4f"
            " (mu = %g, wrap %g deg): %s\n",
-           tmin, ratio, limit, h->sc.mu, h->sc.wrap_deg, ratio <= limit ? "no slip" : "THE ROPES SLIP");
-    if (tmin <= 0) printf("  warning: a rope goes slack at the drum (tension %.4g N)\n", tmin);
+           tr.min_tension, tr.ratio, tr.limit, h->sc.mu, h->sc.wrap_deg, tr.ok ? "no slip" : "THE ROPES SLIP");
+    if (tr.slack)
+        printf("  warning: a rope goes slack at the drum (first at t = %.2f s; lowest tension %.4g N)\n", tr.t_ratio,
+               tr.min_tension);
     printf("  results in %s/\n", dir);
 }
 

@@ -20,6 +20,7 @@
 #include "commands.h"
 #include "hd_analyze.h"
 #include "hd_run.h"
+#include "hd_traction.h"
 
 /* As in cmd_modes.c: OpenBLAS threads would compete with the worker processes for the cores. */
 extern void openblas_set_num_threads(int n) __attribute__((weak));
@@ -303,7 +304,7 @@ static void drum_tensions(const hd_run_result *r, sweep_row *row)
         double x = r->series[(size_t)k * r->ch.n + a], y = r->series[(size_t)k * r->ch.n + b];
         lo = fmin(lo, fmin(x, y));
         hi = fmax(hi, fmax(x, y));
-        ratio = fmax(ratio, x > y ? x / y : y / x);
+        ratio = fmax(ratio, hd_traction_ratio(x, y)); /* +inf: a slack rope */
     }
     row->col[COL_TMIN] = lo, row->col[COL_TMAX] = hi, row->col[COL_RATIO] = ratio;
 }

@@ -15,8 +15,10 @@ add_library(hoistdyn_core STATIC
   hd_observe.c
   hd_run.c
   hd_cosim.c
+  hd_result.c
+  hd_traction.c
 )
-target_include_directories(hoistdyn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+target_include_directories(hoistdyn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/include
                            ${CMAKE_SOURCE_DIR}/backends ${KLU_INCLUDE_DIR})
 target_link_libraries(hoistdyn_core PUBLIC PkgConfig::CJSON
   ${KLU_LIBRARY} ${AMD_LIBRARY} ${COLAMD_LIBRARY} ${BTF_LIBRARY} ${SSCONFIG_LIBRARY}

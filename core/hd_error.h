@@ -8,17 +8,8 @@
 #include <stdarg.h>
 #include <stddef.h>
 
-typedef enum {
-    HD_OK = 0,
-    HD_EINPUT = 1,    /* bad scenario, bad option value: the user's input is wrong */
-    HD_ENUMERIC = 2,  /* Newton divergence, NaN, singular matrix: the computation failed */
-    HD_ESYSTEM = 3,   /* out of memory, I/O error, missing plugin */
-} hd_status;
-
-typedef struct {
-    hd_status status;
-    char msg[1024];
-} hd_error;
+/* hd_status, hd_error and hd_status_name are public (include/hoistdyn/hd_status.h). */
+#include "hoistdyn/hd_status.h"
 
 /* Records a formatted message (printf style) and returns status. err may be NULL. */
 hd_status hd_error_set(hd_error *err, hd_status status, const char *fmt, ...)

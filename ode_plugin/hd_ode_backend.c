@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "hd_backend.h"
+#include "hoistdyn/hd_backend.h"
 
 #ifndef HD_ODE_VERSION
 #define HD_ODE_VERSION "unknown"

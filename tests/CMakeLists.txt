@@ -34,7 +34,7 @@ target_link_libraries(test_cross_validation hoistdyn_backends)
 
 # a plugin of the wrong interface version, for the loader's refusal
 add_library(hd_backend_badversion MODULE plugins/hd_backend_badversion.c)
-target_include_directories(hd_backend_badversion PRIVATE ${CMAKE_SOURCE_DIR}/backends)
+target_include_directories(hd_backend_badversion PRIVATE ${CMAKE_SOURCE_DIR}/include)
 set_target_properties(hd_backend_badversion PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test_plugins)
 add_test(NAME plugins COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_plugins.sh $<TARGET_FILE:hoistdyn> ${CMAKE_BINARY_DIR}/test_plugins)
 hd_test(analysis_trip)
@@ -46,3 +46,5 @@ target_link_libraries(test_traditional hd_fixtures hd_ref hoistdyn_core)
 add_test(NAME traditional COMMAND test_traditional $<TARGET_FILE:hoistdyn>)
 hd_test(resonance)
 add_test(NAME sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.sh $<TARGET_FILE:hoistdyn>)
+# the drum's traction check, a slack rope as the worst case
+hd_test(traction)

@@ -1,5 +1,5 @@
 /* A plugin built against another interface version: the loader must refuse it. */
-#include "hd_backend.h"
+#include "hoistdyn/hd_backend.h"
 
 static const hd_backend_api api = {.version = HD_BACKEND_VERSION + 998, .name = "badversion"};
 
