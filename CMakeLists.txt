@@ -35,7 +35,15 @@ find_package(LAPACK REQUIRED)
 
 include(GNUInstallDirs)
 set(HD_PLUGIN_BUILD_DIR ${CMAKE_BINARY_DIR}/plugins)
-set(HD_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_FULL_LIBDIR}/hoistdyn)
+# relative to the install prefix, so that `cmake --install --prefix DIR` relocates the plugins;
+# the registry finds them next to the installed program or library (backends/hd_registry.c)
+set(HD_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/hoistdyn)
+set(HD_PLUGIN_INSTALL_FULL_DIR ${CMAKE_INSTALL_FULL_LIBDIR}/hoistdyn)
+# The internal libraries go into the shared libhoistdyn too: position-independent, and
+# hidden unless marked HD_API (include/hoistdyn/hd_export.h)
+function(hd_internal_library target)
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON C_VISIBILITY_PRESET hidden)
+endfunction()
 
 add_subdirectory(core)
 add_subdirectory(backends)
@@ -43,6 +51,7 @@ add_subdirectory(ode_plugin)
 add_subdirectory(bullet_plugin)
 add_subdirectory(analysis)
 add_subdirectory(cli)
+add_subdirectory(api)
 
 enable_testing()
 add_subdirectory(tests)

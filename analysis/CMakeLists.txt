@@ -14,3 +14,4 @@ add_library(hoistdyn_analysis STATIC
 target_include_directories(hoistdyn_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # hoistdyn_core for hd_error and cJSON (run.json)
 target_link_libraries(hoistdyn_analysis PUBLIC hoistdyn_core PkgConfig::FFTW3 m)
+hd_internal_library(hoistdyn_analysis)

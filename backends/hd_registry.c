@@ -1,6 +1,8 @@
+#define _GNU_SOURCE /* dladdr */
 #include "hd_registry.h"
 
 #include <dirent.h>
+#include <limits.h>
 #include <dlfcn.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -13,6 +15,15 @@
 #endif
 #ifndef HD_INSTALL_PLUGIN_DIR
 #define HD_INSTALL_PLUGIN_DIR ""
+#endif
+#ifndef HD_BUILD_TREE
+#define HD_BUILD_TREE ""
+#endif
+#ifndef HD_PLUGIN_FROM_BIN
+#define HD_PLUGIN_FROM_BIN "../lib/hoistdyn"
+#endif
+#ifndef HD_PLUGIN_FROM_LIB
+#define HD_PLUGIN_FROM_LIB "hoistdyn"
 #endif
 
 static const char prefix[] = "hd_backend_", suffix[] = ".so";
@@ -27,7 +38,25 @@ static void concat(char *out, size_t len, const char *a, const char *b, const ch
     out[n] = 0;
 }
 
-/* The search folders in order; returns their count. */
+/* The folder of the file this code runs from: libhoistdyn.so, or else the program; *is_lib
+ * says which. 0 on success. */
+static int own_dir(char *dir, size_t len, int *is_lib)
+{
+    Dl_info info;
+    char path[PATH_MAX];
+    *is_lib = dladdr(prefix, &info) && info.dli_fname && strstr(info.dli_fname, ".so") &&
+              realpath(info.dli_fname, path);
+    if (!*is_lib && !realpath("/proc/self/exe", path)) return -1;
+    char *slash = strrchr(path, '/');
+    if (!slash) return -1;
+    *slash = 0;
+    snprintf(dir, len, "%s", path);
+    return 0;
+}
+
+/* The search folders in order; returns their count. A program or library in the build tree
+ * uses the build tree's plugins; an installed one those installed beside it (found relative
+ * to itself, so that an installation can be moved), then the configured folder. */
 static int search_dirs(char dirs[][1024], int max)
 {
     int n = 0;
@@ -38,7 +67,17 @@ static int search_dirs(char dirs[][1024], int max)
         for (char *save = NULL, *tok = strtok_r(buf, ":", &save); tok && n < max; tok = strtok_r(NULL, ":", &save))
             snprintf(dirs[n++], 1024, "%s", tok);
     }
-    if (n < max && HD_BUILD_PLUGIN_DIR[0]) snprintf(dirs[n++], 1024, "%s", HD_BUILD_PLUGIN_DIR);
+    char self[PATH_MAX], tree[PATH_MAX];
+    int is_lib, in_tree = 0, found = !own_dir(self, sizeof self, &is_lib);
+    if (found && HD_BUILD_TREE[0] && realpath(HD_BUILD_TREE, tree)) {
+        size_t lt = strlen(tree);
+        in_tree = !strncmp(self, tree, lt) && (self[lt] == '/' || !self[lt]);
+    }
+    if (in_tree || !found) {
+        if (n < max && HD_BUILD_PLUGIN_DIR[0]) snprintf(dirs[n++], 1024, "%s", HD_BUILD_PLUGIN_DIR);
+    } else if (n < max) {
+        concat(dirs[n++], 1024, self, "/", is_lib ? HD_PLUGIN_FROM_LIB : HD_PLUGIN_FROM_BIN, NULL);
+    }
     if (n < max && HD_INSTALL_PLUGIN_DIR[0]) snprintf(dirs[n++], 1024, "%s", HD_INSTALL_PLUGIN_DIR);
     return n;
 }

@@ -4,8 +4,10 @@
  * "native-cosim" is compiled in; every other name is a plugin module hd_backend_NAME.so,
  * searched in this order:
  *   1. each folder of the environment variable HOISTDYN_PLUGIN_PATH (colon-separated);
- *   2. the plugin folder of the build tree the program was built in;
- *   3. the installed plugin folder (PREFIX/lib/hoistdyn).
+ *   2. for a program (or libhoistdyn) running from the build tree: that tree's plugin folder;
+ *      for an installed one: LIBDIR/hoistdyn found relative to the program or the library
+ *      itself, so that an installation moved or made with `cmake --install --prefix` works;
+ *   3. the plugin folder configured at build time (CMAKE_INSTALL_PREFIX/LIBDIR/hoistdyn).
  * The module's entry symbol must return a table of the same interface version and name. */
 #ifndef HD_REGISTRY_H
 #define HD_REGISTRY_H

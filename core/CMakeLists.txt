@@ -23,3 +23,4 @@ target_include_directories(hoistdyn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CM
 target_link_libraries(hoistdyn_core PUBLIC PkgConfig::CJSON
   ${KLU_LIBRARY} ${AMD_LIBRARY} ${COLAMD_LIBRARY} ${BTF_LIBRARY} ${SSCONFIG_LIBRARY}
   ${LAPACK_LIBRARIES} m)
+hd_internal_library(hoistdyn_core)

@@ -24,14 +24,3 @@ void hd_strappend(char *buf, size_t size, const char *fmt, ...)
     vsnprintf(buf + len, size - len, fmt, ap);
     va_end(ap);
 }
-
-const char *hd_status_name(hd_status status)
-{
-    switch (status) {
-    case HD_OK: return "ok";
-    case HD_EINPUT: return "bad input";
-    case HD_ENUMERIC: return "numerical failure";
-    case HD_ESYSTEM: return "system error";
-    }
-    return "unknown status";
-}

@@ -1,0 +1,38 @@
+# libhoistdyn: the public API (include/hoistdyn/hoistdyn.h) over the internal libraries, as a
+# shared library with a SONAME. Only what HD_API marks is exported; the internals are linked
+# in and hidden, so the CLI and the tests keep using them directly.
+add_library(libhoistdyn SHARED hd_api_scenario.c hd_api_run.c hd_api_analysis.c hd_api_modes.c)
+target_include_directories(libhoistdyn PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(libhoistdyn PRIVATE hoistdyn_backends hoistdyn_analysis hoistdyn_core)
+set_target_properties(libhoistdyn PROPERTIES OUTPUT_NAME hoistdyn EXPORT_NAME hoistdyn
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR} C_VISIBILITY_PRESET hidden)
+# static dependencies of a shared library stay out of what it exports to the linker
+target_link_options(libhoistdyn PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+
+# What an out-of-tree plugin needs: the headers only (it is loaded by the program, not linked)
+add_library(hoistdyn_plugin_headers INTERFACE)
+target_include_directories(hoistdyn_plugin_headers INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(hoistdyn_plugin_headers PROPERTIES EXPORT_NAME plugin)
+
+install(TARGETS libhoistdyn hoistdyn_plugin_headers EXPORT hoistdynTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} NAMELINK_COMPONENT Development)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/include/hoistdyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# pkg-config: hoistdyn.pc (plugindir: where plugins are installed and searched)
+configure_file(${CMAKE_SOURCE_DIR}/cmake/hoistdyn.pc.in ${CMAKE_BINARY_DIR}/hoistdyn.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/hoistdyn.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# CMake package: find_package(hoistdyn) gives hoistdyn::hoistdyn, hoistdyn::plugin and
+# HOISTDYN_PLUGIN_DIR
+include(CMakePackageConfigHelpers)
+set(HD_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/hoistdyn)
+install(EXPORT hoistdynTargets NAMESPACE hoistdyn:: DESTINATION ${HD_CMAKE_DIR})
+configure_package_config_file(${CMAKE_SOURCE_DIR}/cmake/hoistdynConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/hoistdynConfig.cmake INSTALL_DESTINATION ${HD_CMAKE_DIR}
+  PATH_VARS HD_PLUGIN_INSTALL_DIR CMAKE_INSTALL_INCLUDEDIR)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/hoistdynConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/hoistdynConfig.cmake ${CMAKE_BINARY_DIR}/hoistdynConfigVersion.cmake
+  DESTINATION ${HD_CMAKE_DIR})

@@ -1,0 +1,38 @@
+/* hd_api_internal.h - what the opaque handles of the public API (include/hoistdyn/hoistdyn.h)
+ * hold: the internal objects of the core, so that the API is a thin layer over the same code
+ * the command-line program runs. */
+#ifndef HD_API_INTERNAL_H
+#define HD_API_INTERNAL_H
+
+#include "hoistdyn/hoistdyn.h"
+
+#include "hd_hoist.h"
+#include "hd_modes.h"
+#include "hd_modes_track.h"
+#include "hd_run.h"
+#include "hd_scenario.h"
+
+struct hoistdyn_scenario {
+    hd_scenario sc;
+};
+
+struct hoistdyn_hoist {
+    hd_hoist h;   /* must not move once built: the model's kinematics points into it */
+};
+
+struct hoistdyn_result {
+    hd_run_result res;
+    hd_scenario sc;           /* of the run: output rate, excitation frequency, points */
+    int sec[4];               /* model section of each slot, -1 absent (field layout) */
+    char (*field_name)[32];   /* n_fields column names */
+};
+
+struct hoistdyn_modes {
+    hd_modes md;
+};
+
+struct hoistdyn_track {
+    hd_track tr;
+};
+
+#endif

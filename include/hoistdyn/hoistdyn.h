@@ -1,0 +1,242 @@
+/* hoistdyn.h - the public API of libhoistdyn: traction hoists with ropes of time-varying
+ * length (docs/model.md), as a library.
+ *
+ *   hoistdyn_scenario  a scenario: the paper's base case, changed by a JSON file, JSON text
+ *                      or key/value calls (keys "group.name", docs/scenario.md)
+ *   hoistdyn_hoist     the model built from a validated scenario
+ *   hoistdyn_result    one simulated trip: named channels sampled at output.rate, the rope
+ *                      fields, solver statistics; a callback may see every sample as it comes
+ *   hoistdyn_modes     natural frequencies at a frozen instant of the trip
+ *   hoistdyn_track     the frequencies followed along the trip, with the predicted resonances
+ *   analysis           spectrum peaks and wavelet maximum of a channel, Q_total / S_total of
+ *                      the fields, the drum's traction check
+ *
+ * Every function that can fail returns an hd_status and, when err is not NULL, a message
+ * naming what was wrong (hd_status.h). Objects are opaque; each *_free accepts NULL. Strings
+ * returned by accessors belong to the object they came from. Nothing here prints.
+ * docs/api.md has a complete example; the plugin interface is <hoistdyn/hd_backend.h>. */
+#ifndef HOISTDYN_H
+#define HOISTDYN_H
+
+#include <stddef.h>
+
+#include "hd_backend.h"
+#include "hd_export.h"
+#include "hd_status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* "0.1.0": the library's version (the SONAME carries the major number). */
+HD_API const char *hoistdyn_version(void);
+
+/* ---- scenario ------------------------------------------------------------------------- */
+
+typedef struct hoistdyn_scenario hoistdyn_scenario;
+
+/* The paper's base case with the numerical defaults; NULL when out of memory. */
+HD_API hoistdyn_scenario *hoistdyn_scenario_new(void);
+HD_API hoistdyn_scenario *hoistdyn_scenario_copy(const hoistdyn_scenario *sc);
+HD_API void hoistdyn_scenario_free(hoistdyn_scenario *sc);
+
+/* Reads a JSON scenario file (or JSON text) on top of sc: keys it does not name keep their
+ * values. Unknown keys, wrong types and values out of range are refused (HD_EINPUT) with
+ * the key named; on any error sc is unchanged. */
+HD_API hd_status hoistdyn_scenario_load_file(hoistdyn_scenario *sc, const char *path, hd_error *err);
+HD_API hd_status hoistdyn_scenario_load_json(hoistdyn_scenario *sc, const char *json, hd_error *err);
+
+/* One value: "pulley.F_T=2e5" (as --set), or key and number. system.variant takes 0
+ * (tensioned) or 1 (traditional) as a number, or the word in hoistdyn_scenario_set. */
+HD_API hd_status hoistdyn_scenario_set(hoistdyn_scenario *sc, const char *assignment, hd_error *err);
+HD_API hd_status hoistdyn_scenario_set_number(hoistdyn_scenario *sc, const char *key, double value,
+                                              hd_error *err);
+HD_API hd_status hoistdyn_scenario_get_number(const hoistdyn_scenario *sc, const char *key, double *value,
+                                              hd_error *err);
+
+/* Range and consistency checks of the whole scenario (hoistdyn_hoist_build does them too). */
+HD_API hd_status hoistdyn_scenario_validate(const hoistdyn_scenario *sc, hd_error *err);
+
+/* Every key with its value as JSON (what load_json reads); free with hoistdyn_free. */
+HD_API char *hoistdyn_scenario_to_json(const hoistdyn_scenario *sc);
+
+/* The keys in documentation order: their number, and key i as "group.name" (NULL past the
+ * end). */
+HD_API int hoistdyn_scenario_key_count(void);
+HD_API const char *hoistdyn_scenario_key_name(int i);
+
+/* Frees memory the library returned (hoistdyn_scenario_to_json). */
+HD_API void hoistdyn_free(void *p);
+
+/* ---- hoist ---------------------------------------------------------------------------- */
+
+typedef struct hoistdyn_hoist hoistdyn_hoist;
+
+/* Validates sc and builds the model (sc may be freed afterwards). */
+HD_API hd_status hoistdyn_hoist_build(const hoistdyn_scenario *sc, hoistdyn_hoist **out, hd_error *err);
+HD_API void hoistdyn_hoist_free(hoistdyn_hoist *h);
+
+HD_API double hoistdyn_hoist_trip_time(const hoistdyn_hoist *h);   /* [s] */
+HD_API double hoistdyn_hoist_end_time(const hoistdyn_hoist *h);    /* trip + motion.t_after [s] */
+HD_API int hoistdyn_hoist_coordinates(const hoistdyn_hoist *h);    /* generalized coordinates */
+HD_API int hoistdyn_hoist_is_tensioned(const hoistdyn_hoist *h);   /* 0: traditional variant */
+
+/* ---- run ------------------------------------------------------------------------------ */
+
+/* One output sample while the run goes on: values[i] is channel i of the result's list
+ * (hoistdyn_result_channel_name), n of them; values[0] is the time. */
+typedef void (*hoistdyn_sample_fn)(void *ctx, int sample, int n, const double *values);
+
+typedef struct {
+    const char *backend;     /* "native" (the monolithic DAE, default), "native-cosim" or a plugin */
+    double t_end;            /* > 0: stop there; 0: the whole trip [s] */
+    int fields;              /* 1: also the rope fields (default 0) */
+    hoistdyn_sample_fn on_sample;   /* called for every output sample, in order (may be NULL) */
+    void *ctx;               /* passed to on_sample */
+    double coupling_tol;     /* co-simulation interface tolerance [m] (1e-9; 0: staggered) */
+    int coupling_iter;       /* co-simulation iterations per step at most (30) */
+} hoistdyn_run_opts;
+
+HD_API void hoistdyn_run_default_opts(hoistdyn_run_opts *o);
+
+typedef struct hoistdyn_result hoistdyn_result;
+
+/* Simulates the trip of h (opts NULL: the defaults). On failure nothing is returned:
+ * HD_ENUMERIC with the time and the state, HD_EINPUT for an unknown backend or a bad
+ * option (named). */
+HD_API hd_status hoistdyn_run(const hoistdyn_hoist *h, const hoistdyn_run_opts *opts, hoistdyn_result **out,
+                              hd_error *err);
+HD_API void hoistdyn_result_free(hoistdyn_result *r);
+
+/* The time series: samples, channels, their names and units ("t", "C1_U_dyn", ...;
+ * docs/scenario.md lists them). */
+HD_API int hoistdyn_result_samples(const hoistdyn_result *r);
+HD_API int hoistdyn_result_channels(const hoistdyn_result *r);
+HD_API const char *hoistdyn_result_channel_name(const hoistdyn_result *r, int i);
+HD_API const char *hoistdyn_result_channel_unit(const hoistdyn_result *r, int i);
+/* Index of a channel by name, -1 when the run has none of that name. */
+HD_API int hoistdyn_result_find(const hoistdyn_result *r, const char *name);
+/* Sample k of channel i (NAN out of range). */
+HD_API double hoistdyn_result_value(const hoistdyn_result *r, int i, int k);
+/* The whole channel called name into out (hoistdyn_result_samples values). HD_EINPUT naming
+ * the channel and listing the available ones when there is none of that name. */
+HD_API hd_status hoistdyn_result_channel(const hoistdyn_result *r, const char *name, double *out, hd_error *err);
+
+/* The rope fields (opts.fields = 1): times, columns, their names ("S1_u_0.500") and value
+ * (column c at field sample k). 0 columns without fields. */
+HD_API int hoistdyn_result_field_samples(const hoistdyn_result *r);
+HD_API int hoistdyn_result_field_columns(const hoistdyn_result *r);
+HD_API double hoistdyn_result_field_time(const hoistdyn_result *r, int k);
+HD_API const char *hoistdyn_result_field_name(const hoistdyn_result *r, int c);
+HD_API double hoistdyn_result_field_value(const hoistdyn_result *r, int c, int k);
+
+typedef struct {
+    double step;                  /* time step used [s] */
+    double t_end;                 /* simulated [s] */
+    double wall_s;                /* wall time of the run [s] */
+    long steps, newton_iterations, retries;
+    double max_constraint_residual;  /* [m] */
+    char backend[32];
+} hoistdyn_run_info;
+
+HD_API void hoistdyn_result_info(const hoistdyn_result *r, hoistdyn_run_info *info);
+
+/* The backends that load ("native, native-cosim, ode, ..."; plugins are searched in
+ * HOISTDYN_PLUGIN_PATH, then next to the installed library: docs/backends.md). */
+HD_API void hoistdyn_backends_available(char *buf, int len);
+
+/* ---- analysis ------------------------------------------------------------------------- */
+
+/* The drum's traction check (Euler-Eytelwein, docs/scenario.md): the largest T_tight /
+ * T_slack over the run against exp(mu * wrap). A slack rope is the worst case: ratio
+ * infinite, ok 0. */
+typedef struct {
+    double ratio, limit, t_ratio, min_tension, max_tension;
+    int slack, ok;
+} hoistdyn_traction;
+
+HD_API hd_status hoistdyn_result_traction(const hoistdyn_result *r, hoistdyn_traction *out, hd_error *err);
+
+#define HOISTDYN_MAX_PEAKS 8
+
+/* One channel as `hoistdyn analyze` sees it (docs/analysis.md, default options): detrended
+ * (moving average), its Hann spectrum's largest peaks in the analysis band, the amplitude at
+ * the excitation frequency of constant speed and the wavelet scalogram's largest point
+ * outside the cone of influence. */
+typedef struct {
+    int n_peaks;
+    double peak_f[HOISTDYN_MAX_PEAKS], peak_amp[HOISTDYN_MAX_PEAKS];  /* largest first [Hz], [unit] */
+    double f_exc, amp_exc;       /* v_max / (2 pi R_d) [Hz] and the spectrum's amplitude there */
+    int cwt_found;
+    double cwt_t, cwt_f, cwt_amp;   /* the scalogram's largest point */
+    double max_abs_detrended;    /* largest |x| after detrending */
+} hoistdyn_channel_analysis;
+
+HD_API hd_status hoistdyn_analyze_channel(const hoistdyn_result *r, const char *name,
+                                          hoistdyn_channel_analysis *out, hd_error *err);
+
+/* Q_total and S_total of the longitudinal vibration over the rope fields and the bodies
+ * (detrended; _raw: as simulated) and the largest amplitude along each side. Needs a run
+ * with fields (HD_EINPUT otherwise). */
+typedef struct {
+    double Q_total, S_total, Q_total_raw, S_total_raw;
+    double max_vib_left, max_vib_right;   /* [m] */
+} hoistdyn_field_analysis;
+
+HD_API hd_status hoistdyn_analyze_fields(const hoistdyn_result *r, hoistdyn_field_analysis *out, hd_error *err);
+
+/* ---- modes ---------------------------------------------------------------------------- */
+
+enum { HOISTDYN_LONGITUDINAL = 0, HOISTDYN_LATERAL = 1 };
+
+typedef struct hoistdyn_modes hoistdyn_modes;
+
+/* The natural frequencies of the linearised, undamped hoist frozen at time t of its trip
+ * (lengths and tensions of that instant, no motion; docs/modes.md). */
+HD_API hd_status hoistdyn_modes_at(const hoistdyn_hoist *h, double t, hoistdyn_modes **out, hd_error *err);
+HD_API void hoistdyn_modes_free(hoistdyn_modes *m);
+/* Modes of a family (HOISTDYN_LONGITUDINAL or HOISTDYN_LATERAL), and frequency k [Hz],
+ * ascending (NAN out of range). */
+HD_API int hoistdyn_modes_count(const hoistdyn_modes *m, int family);
+HD_API double hoistdyn_modes_frequency(const hoistdyn_modes *m, int family, int k);
+
+typedef struct hoistdyn_track hoistdyn_track;
+
+typedef struct {
+    int n_longitudinal, n_lateral;   /* families followed (6, 6) */
+    int samples;                     /* output times over [0, trip] (200) */
+    int harmonics;                   /* crossings with h f_e, h = 1..harmonics (3) */
+    int diabatic;                    /* 1: fast veerings are crossed (default) */
+} hoistdyn_track_opts;
+
+HD_API void hoistdyn_track_default_opts(hoistdyn_track_opts *o);
+
+/* The mode families followed along the trip by shape continuity, and their crossings with
+ * the drum's excitation frequency f_e = v / (2 pi R_d) and its harmonics (docs/modes.md). */
+HD_API hd_status hoistdyn_modes_along(const hoistdyn_hoist *h, const hoistdyn_track_opts *opts,
+                                      hoistdyn_track **out, hd_error *err);
+HD_API void hoistdyn_track_free(hoistdyn_track *tr);
+HD_API int hoistdyn_track_samples(const hoistdyn_track *tr);
+HD_API int hoistdyn_track_families(const hoistdyn_track *tr, int family);
+/* Time [s], left lifting rope length [m], excitation frequency [Hz] of sample i. */
+HD_API double hoistdyn_track_time(const hoistdyn_track *tr, int i);
+HD_API double hoistdyn_track_l1(const hoistdyn_track *tr, int i);
+HD_API double hoistdyn_track_fe(const hoistdyn_track *tr, int i);
+/* Frequency of family k at sample i [Hz]. */
+HD_API double hoistdyn_track_frequency(const hoistdyn_track *tr, int family, int k, int i);
+
+typedef struct {
+    int family, mode, harmonic;  /* mode: family index from 0, numbered by frequency at t = 0 */
+    double t, l1, f;             /* where h f_e crosses the family's frequency */
+    int rising;                  /* 1: h f_e rises through it */
+    double sweep;                /* |d(f_k - h f_e)/dt| [Hz/s]: slower passages build up more */
+} hoistdyn_crossing;
+
+HD_API int hoistdyn_track_crossings(const hoistdyn_track *tr);
+HD_API hd_status hoistdyn_track_crossing(const hoistdyn_track *tr, int i, hoistdyn_crossing *out, hd_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
