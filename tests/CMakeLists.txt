@@ -48,3 +48,7 @@ hd_test(resonance)
 add_test(NAME sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.sh $<TARGET_FILE:hoistdyn>)
 # the drum's traction check, a slack rope as the worst case
 hd_test(traction)
+# the public API through the shared library only (no internal headers, no static libraries)
+add_executable(test_api test_api.c)
+target_link_libraries(test_api libhoistdyn m)
+add_test(NAME api COMMAND test_api)
