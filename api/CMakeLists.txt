@@ -21,6 +21,8 @@ install(TARGETS libhoistdyn hoistdyn_plugin_headers EXPORT hoistdynTargets
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/include/hoistdyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 # pkg-config: hoistdyn.pc (plugindir: where plugins are installed and searched)
+file(RELATIVE_PATH HD_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+string(REGEX REPLACE "/$" "" HD_PC_TO_PREFIX "${HD_PC_TO_PREFIX}")
 configure_file(${CMAKE_SOURCE_DIR}/cmake/hoistdyn.pc.in ${CMAKE_BINARY_DIR}/hoistdyn.pc @ONLY)
 install(FILES ${CMAKE_BINARY_DIR}/hoistdyn.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 

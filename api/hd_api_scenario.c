@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "hd_api_internal.h"
+#include "hd_observe.h"
 
 const char *hoistdyn_version(void) { return HD_VERSION; }
 
@@ -139,3 +140,10 @@ double hoistdyn_hoist_trip_time(const hoistdyn_hoist *h) { return hd_hoist_trip_
 double hoistdyn_hoist_end_time(const hoistdyn_hoist *h) { return hd_hoist_end_time(&h->h); }
 int hoistdyn_hoist_coordinates(const hoistdyn_hoist *h) { return h->h.model.n_q; }
 int hoistdyn_hoist_is_tensioned(const hoistdyn_hoist *h) { return h->h.tensioned; }
+
+int hoistdyn_hoist_channel(const hoistdyn_hoist *h, const char *name)
+{
+    hd_channels ch;
+    hd_observe_channels(&h->h, &ch);
+    return name ? hd_observe_find(&ch, name) : -1;
+}

@@ -76,7 +76,10 @@ static int search_dirs(char dirs[][1024], int max)
     if (in_tree || !found) {
         if (n < max && HD_BUILD_PLUGIN_DIR[0]) snprintf(dirs[n++], 1024, "%s", HD_BUILD_PLUGIN_DIR);
     } else if (n < max) {
-        concat(dirs[n++], 1024, self, "/", is_lib ? HD_PLUGIN_FROM_LIB : HD_PLUGIN_FROM_BIN, NULL);
+        char rel[PATH_MAX], real[PATH_MAX];
+        concat(rel, sizeof rel, self, "/", is_lib ? HD_PLUGIN_FROM_LIB : HD_PLUGIN_FROM_BIN, NULL);
+        /* shown without "bin/.." when it exists */
+        snprintf(dirs[n++], 1024, "%.1023s", realpath(rel, real) ? real : rel);
     }
     if (n < max && HD_INSTALL_PLUGIN_DIR[0]) snprintf(dirs[n++], 1024, "%s", HD_INSTALL_PLUGIN_DIR);
     return n;

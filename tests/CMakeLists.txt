@@ -52,3 +52,11 @@ hd_test(traction)
 add_executable(test_api test_api.c)
 target_link_libraries(test_api libhoistdyn m)
 add_test(NAME api COMMAND test_api)
+# cmake --install into a fresh prefix; the examples built against it with pkg-config and CMake
+if(HD_SANITIZE)
+  set(HD_SANITIZE_FLAG 1)
+else()
+  set(HD_SANITIZE_FLAG 0)
+endif()
+add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh $<TARGET_FILE:hoistdyn>
+         ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${HD_SANITIZE_FLAG} $<TARGET_FILE:test_backend_conformance>)

@@ -103,6 +103,8 @@ int main(void)
           "channel 0 is t (sample 100 at %.17g s)", hoistdyn_result_value(r, 0, 100));
 
     int c1 = hoistdyn_result_find(r, "C1_U_dyn");
+    CHECK(c1 == hoistdyn_hoist_channel(h, "C1_U_dyn") && hoistdyn_hoist_channel(h, "C3_U") == -1,
+          "the hoist tells the channel's index before the run (%d)", c1);
     double *u = malloc((size_t)n * sizeof *u);
     REQUIRE(hoistdyn_result_channel(r, "C1_U_dyn", u, &err), err);
     int match = c1 > 0 && !strcmp(hoistdyn_result_channel_unit(r, c1), "m");

@@ -109,14 +109,19 @@ static void suite(const char *name, const hd_backend_api *api)
     api->destroy(e);
 }
 
-int main(void)
+/* Without arguments the backends of this tree; with names, those (tests/test_install.sh runs
+ * it on the installed example plugin), which must then load. */
+int main(int argc, char **argv)
 {
-    const char *names[] = {"native-cosim", "ode", "bullet", "bullet-float"};
-    for (size_t i = 0; i < sizeof names / sizeof *names; i++) {
+    const char *all[] = {"native-cosim", "ode", "bullet", "bullet-float"};
+    const char *const *names = argc > 1 ? (const char *const *)argv + 1 : all;
+    size_t count = argc > 1 ? (size_t)argc - 1 : sizeof all / sizeof *all;
+    for (size_t i = 0; i < count; i++) {
         hd_backend_ref ref;
         hd_error err;
         if (hd_backend_load(names[i], &ref, &err) != HD_OK) {
-            printf("-- backend %s not available, skipped: %.200s\n", names[i], err.msg);
+            if (argc > 1) CHECK(0, "backend %s loads: %.200s", names[i], err.msg);
+            else printf("-- backend %s not available, skipped: %.200s\n", names[i], err.msg);
             continue;
         }
         suite(names[i], ref.api);

@@ -80,6 +80,9 @@ HD_API double hoistdyn_hoist_trip_time(const hoistdyn_hoist *h);   /* [s] */
 HD_API double hoistdyn_hoist_end_time(const hoistdyn_hoist *h);    /* trip + motion.t_after [s] */
 HD_API int hoistdyn_hoist_coordinates(const hoistdyn_hoist *h);    /* generalized coordinates */
 HD_API int hoistdyn_hoist_is_tensioned(const hoistdyn_hoist *h);   /* 0: traditional variant */
+/* Index of the channel called name in every result of this hoist and in the values the
+ * per-sample callback receives (-1: this hoist has none, e.g. P_U_dyn without a pulley). */
+HD_API int hoistdyn_hoist_channel(const hoistdyn_hoist *h, const char *name);
 
 /* ---- run ------------------------------------------------------------------------------ */
 
