@@ -70,14 +70,16 @@ int main(void)
     double *q_small = calloc((size_t)nq, sizeof(double)), e0;
     for (int i = 0; i < nq; i++) q_small[i] = 1e-3 * q0[i];
     double dl = drift(&h, q_small, 1.0, 2e-3, &e0);
-    CHECK(dl < 1e-10, "linear range, rho_inf = 1.0, h = 2 ms, 20 s: max |E - E0| / E0 = %.3e", dl);
+    /* README: 7e-14 (round-off) */
+    CHECK(dl < 1.5e-13, "linear range, rho_inf = 1.0, h = 2 ms, 20 s: max |E - E0| / E0 = %.3e", dl);
     free(q_small);
     /* large lateral amplitudes: the trapezoidal-like rule is only approximately conservative
      * for the cubic coupling; the drift falls like h^2 */
     double d2 = drift(&h, q0, 1.0, 2e-3, &e0);
     printf("  nonlinear, rho_inf = 1.0, h = 2 ms: max |E - E0| / E0 = %.3e (E0 = %.4g J)\n", d2, e0);
     double d1 = drift(&h, q0, 1.0, 1e-3, &e0);
-    CHECK(d1 < 1e-3, "nonlinear, rho_inf = 1.0, h = 1 ms, 20 s: max |E - E0| / E0 = %.3e", d1);
+    /* README: 2e-4 (1.99e-4 measured) */
+    CHECK(d1 < 2.2e-4, "nonlinear, rho_inf = 1.0, h = 1 ms, 20 s: max |E - E0| / E0 = %.3e", d1);
     CHECK(d1 < d2, "the drift falls as the step shrinks (%.3e < %.3e)", d1, d2);
     double d08 = drift(&h, q0, 0.8, 1e-3, &e0);
     printf("  nonlinear, rho_inf = 0.8, h = 1 ms: max |E - E0| / E0 = %.3e (numerical dissipation)\n", d08);

@@ -75,7 +75,8 @@ int main(void)
             else printf("  %8.4g   %.4e\n", steps[i], e[i]);
         }
         double order = log2(e[2] / e[3]);
-        CHECK(order > 1.8 && order < 2.2, "rho_inf = %.1f: observed order %.3f between h = 2e-3 and 1e-3", rhos[r], order);
+        /* README: 2.000 */
+        CHECK(fabs(order - 2) < 0.005, "rho_inf = %.1f: observed order %.3f between h = 2e-3 and 1e-3", rhos[r], order);
     }
     hd_modes_free(&md);
     hd_hoist_free(&h);

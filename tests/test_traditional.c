@@ -82,7 +82,8 @@ static void frequencies(const hd_hoist *h, const hd_hoist *ht)
             lok = lok && tu_rel(loop[k], ex[k]) < 1e-9;
             higher = fmin(higher, f[k] / ft[k]);
         }
-        CHECK(e[0] < 0.005 && e[1] < 0.005 && e[2] < 0.005 && e[3] < 0.005,
+        /* README: within 0.001 % (the fourth at 0.0010 %, measured 9.7e-6) */
+        CHECK(e[0] < 1.2e-5 && e[1] < 1.2e-5 && e[2] < 1.2e-5 && e[3] < 1.2e-5,
               "traditional, l1 = %5.1f m (lumped %.1f t and %.1f t): %.5f %.5f %.5f %.5f Hz vs tip-mass roots "
               "%.5f %.5f %.5f %.5f, errors %.4f %.4f %.4f %.4f %%", l1s[p], m1 / 1e3, m2 / 1e3, f[0], f[1], f[2], f[3],
               ex[0], ex[1], ex[2], ex[3], 100 * e[0], 100 * e[1], 100 * e[2], 100 * e[3]);
@@ -90,7 +91,7 @@ static void frequencies(const hd_hoist *h, const hd_hoist *ht)
         CHECK(higher >= 1, "  higher than the tensioned system's %.5f %.5f %.5f %.5f Hz (smallest ratio %.4f)", ft[0],
               ft[1], ft[2], ft[3], higher);
     }
-    printf("  worst error over the five positions: %.4f %%\n", 100 * worst);
+    printf("  worst error over the five positions: %.4f %% (%.2e)\n", 100 * worst, worst);
 }
 
 static void along(const hd_hoist *h)
