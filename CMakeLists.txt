@@ -10,10 +10,20 @@ endif()
 
 option(HD_WERROR "Treat compiler warnings as errors" OFF)
 option(HD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The time step is a few small dense kernels: the vector width of the build machine makes it
+# about twice as fast. Turn off for a binary that must run on older processors.
+option(HD_NATIVE "Optimise for the processor of the build machine (-march=native)" ON)
 
 add_compile_options(-Wall -Wextra -Wshadow -Wno-unused-parameter
                     $<$<COMPILE_LANGUAGE:C>:-Wstrict-prototypes>
                     $<$<COMPILE_LANGUAGE:C>:-Wmissing-prototypes>)
+if(HD_NATIVE)
+  include(CheckCCompilerFlag)
+  check_c_compiler_flag(-march=native HD_HAVE_MARCH_NATIVE)
+  if(HD_HAVE_MARCH_NATIVE)
+    add_compile_options(-march=native)
+  endif()
+endif()
 if(HD_WERROR)
   add_compile_options(-Werror)
 endif()

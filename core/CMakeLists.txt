@@ -7,6 +7,9 @@ add_library(hoistdyn_core STATIC
   hd_basis.c
   hd_model.c
   hd_assemble.c
+  hd_kernels.c
+  hd_rope_ops.c
+  hd_blocksolve.c
   hd_linsolve.c
   hd_integrator.c
   hd_modes.c
@@ -21,3 +24,7 @@ target_include_directories(hoistdyn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(hoistdyn_core PUBLIC PkgConfig::CJSON
   ${KLU_LIBRARY} ${AMD_LIBRARY} ${COLAMD_LIBRARY} ${BTF_LIBRARY} ${SSCONFIG_LIBRARY}
   ${LAPACK_LIBRARIES} m)
+
+# The time step's dense kernels: vectorised sums need reassociation (hd_kernels.h).
+set_source_files_properties(hd_kernels.c PROPERTIES COMPILE_OPTIONS
+  "-O3;-ffp-contract=fast;-fno-math-errno;-fno-trapping-math;-fassociative-math;-fno-signed-zeros")

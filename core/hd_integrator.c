@@ -5,11 +5,15 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "hd_rope_ops.h"
+
 void hd_integrator_default_params(hd_integrator_params *p)
 {
     p->rho_inf = 0.8;
     p->newton_tol = 1e-10;
+    p->force_tol = 1e-10;
     p->force_scale = 1.0;
+    p->drift_tol = 0.02;
     p->max_iter = 12;
     p->reuse_jacobian = 1;
     p->max_halvings = 3;
@@ -50,8 +54,15 @@ hd_status hd_integrator_init(hd_integrator *it, const hd_model *m, const hd_inte
         hd_integrator_free(it);
         return hd_error_set(err, HD_ESYSTEM, "out of memory");
     }
-    hd_status st = hd_linsolve_init(&it->ls, m->n, m->Ap, m->Ai, err);
+    it->scratch = malloc((size_t)hd_residual_scratch_size(m) * sizeof(double) + 1);
+    if (!it->scratch || hd_integrator_snapshot_alloc(it, &it->retry_save) != HD_OK) {
+        hd_integrator_free(it);
+        return hd_error_set(err, HD_ESYSTEM, "out of memory");
+    }
+    hd_status st = hd_blocksolve_init(&it->bs, m, err);
+    if (st == HD_OK) st = hd_linsolve_init(&it->ls, m->n, m->Ap, m->Ai, err);
     if (st != HD_OK) hd_integrator_free(it);
+    it->crate = -1;
     return st;
 }
 
@@ -59,6 +70,9 @@ void hd_integrator_free(hd_integrator *it)
 {
     if (!it->m) return;
     free(it->mem);
+    free(it->scratch);
+    hd_integrator_snapshot_free(&it->retry_save);
+    hd_blocksolve_free(&it->bs);
     hd_step_matrices_free(&it->sm, it->m);
     hd_linsolve_free(&it->ls);
     memset(it, 0, sizeof *it);
@@ -131,8 +145,119 @@ hd_status hd_integrator_start(hd_integrator *it, double t0, const double *q0, co
 
 typedef enum { STEP_OK, STEP_NAN, STEP_SLOW, STEP_LINALG } step_result;
 
-/* One generalized-alpha step of size h into the trial arrays; the accepted state is not
- * touched, so a failed step changes nothing. */
+/* Predictor (constant acceleration) into the trial arrays. */
+static void predict(hd_integrator *it, double h)
+{
+    int nq = it->m->n_q;
+    double am = it->alpha_m, ga = it->gamma, be = it->beta;
+    for (int i = 0; i < nq; i++) {
+        it->qdd1[i] = it->qdd[i];
+        double a1 = (it->qdd[i] - am * it->acc[i]) / (1 - am);
+        it->q1[i] = it->q[i] + h * it->qd[i] + h * h * ((0.5 - be) * it->acc[i] + be * a1);
+        it->qd1[i] = it->qd[i] + h * ((1 - ga) * it->acc[i] + ga * a1);
+    }
+    memcpy(it->lambda1, it->lambda, (size_t)it->m->n_con * sizeof(double));
+}
+
+/* The sections whose length changed by more than drift_tol since their blocks were
+ * factored (bit k for section k). */
+static unsigned drifted_sections(const hd_integrator *it)
+{
+    unsigned mask = 0;
+    for (int s = 0; s < it->m->n_sec; s++) {
+        double l0 = it->block_l[s], l = it->frame.sec[s].l;
+        if (fabs(l - l0) > it->p.drift_tol * (l < l0 ? l : l0)) mask |= 1u << s;
+    }
+    return mask;
+}
+
+/* Applies the Newton update in it->rhs to the trial state; returns max |dq| [m]. */
+static double apply_update(hd_integrator *it, double gp, double bp, double s)
+{
+    int nq = it->m->n_q, nc = it->m->n_con;
+    double dn = 0;
+    for (int i = 0; i < nq; i++) {
+        double d = it->rhs[i], a = fabs(d);
+        if (a > dn || a != a) dn = a;
+        it->q1[i] += d;
+        it->qd1[i] += gp * d;
+        it->qdd1[i] += bp * d;
+    }
+    for (int c = 0; c < nc; c++) it->lambda1[c] -= it->rhs[nq + c] / s;
+    return dn;
+}
+
+/* One step by structured modified Newton (hd_blocksolve.h): the iteration matrix without the
+ * coupling tangent, factored block by block and kept while a section's length drifts less
+ * than drift_tol. The test is on the update, as in implicit ODE codes: with the contraction
+ * rate theta = |dq_k| / |dq_k-1|, the error left after the update dq_k is about
+ * theta / (1 - theta) |dq_k|, and the step is accepted once that is below newton_tol times
+ * the step's first correction |dq_0| (the predictor's error, the size of the step's local
+ * truncation error): the iteration then adds at most that fraction to the step's own
+ * error. Every step takes at least two corrections. Accepting after one, with theta from
+ * earlier steps, was tried and is unstable: the first correction leaves the stiff,
+ * unresolved modes with the predictor's growth times the stale part of the matrix, and the
+ * coupling tangent left out of the matrix is not small where the dynamic tension is a large
+ * part of the static one (the short compensating rope at the pulley). STEP_SLOW hands the
+ * step to full Newton. */
+static step_result try_step_structured(hd_integrator *it, double h, double *res_out, int *iters_out,
+                                       hd_error *err)
+{
+    const hd_model *m = it->m;
+    int nq = m->n_q, nc = m->n_con;
+    double am = it->alpha_m, af = it->alpha_f, ga = it->gamma, be = it->beta;
+    double bp = (1 - am) / (h * h * be * (1 - af)), gp = ga / (h * be), s = be * h * h;
+    set_frame(it, it->t + h);
+    predict(it, h);
+    unsigned redo = !it->block_valid || it->block_h != h ? ~0u : drifted_sections(it);
+    if (redo) {
+        if (hd_blocksolve_factor(&it->bs, &it->frame, bp, gp, s, redo, err) != HD_OK) return STEP_LINALG;
+        it->block_valid = 1;
+        it->block_h = h;
+        for (int k = 0; k < m->n_sec; k++)
+            if (redo >> k & 1u) it->block_l[k] = it->frame.sec[k].l;
+        it->stats.block_factorizations++;
+    }
+    double dprev = 0, dfirst = 0, tol = it->p.newton_tol;
+    int converged = 0;
+    for (int k = 0; k < it->p.max_iter && !converged; k++) {
+        hd_residual_direct(m, &it->frame, it->q1, it->qd1, it->qdd1, it->lambda1, it->r, it->scratch);
+        hd_constraint_residual(m, &it->frame, it->q1, it->phi);
+        it->stats.residuals++;
+        double rn = norm_inf(it->r, nq);
+        *res_out = rn;
+        *iters_out = k;
+        if (!isfinite(rn) || !isfinite(norm_inf(it->phi, nc))) return STEP_NAN;
+        for (int i = 0; i < nq; i++) it->rhs[i] = -s * it->r[i];
+        for (int c = 0; c < nc; c++) it->rhs[nq + c] = -it->phi[c];
+        hd_blocksolve_solve(&it->bs, it->rhs);
+        it->stats.newton_iterations++;
+        double dn = apply_update(it, gp, bp, s);
+        if (!isfinite(dn)) return STEP_NAN;
+        if (k == 0) {
+            dfirst = dprev = dn;
+            converged = dn <= 1e-15;  /* at rest: nothing left to correct */
+            continue;
+        }
+        double rate = dn / dprev;
+        it->crate = rate;
+        if (rate >= 0.5) return STEP_SLOW;  /* not contracting: full Newton takes over */
+        double est = dn * rate / (1 - rate);
+        if (est <= tol * dfirst || dn <= 1e-15) {
+            if (est > it->stats.max_update_error) it->stats.max_update_error = est;
+            converged = 1;
+        }
+        dprev = dn;
+    }
+    if (!converged) return STEP_SLOW;
+    hd_constraint_residual(m, &it->frame, it->q1, it->phi);
+    double pn = norm_inf(it->phi, nc);
+    if (pn > it->stats.max_constraint_residual) it->stats.max_constraint_residual = pn;
+    return STEP_OK;
+}
+
+/* One generalized-alpha step of size h by full Newton with the exact tangent (KLU), into the
+ * trial arrays; the accepted state is not touched, so a failed step changes nothing. */
 static step_result try_step(hd_integrator *it, double h, double *res_out, int *iters_out,
                             hd_error *err)
 {
@@ -140,23 +265,13 @@ static step_result try_step(hd_integrator *it, double h, double *res_out, int *i
     int nq = m->n_q, nc = m->n_con;
     double am = it->alpha_m, af = it->alpha_f, ga = it->gamma, be = it->beta;
     double bp = (1 - am) / (h * h * be * (1 - af)), gp = ga / (h * be), s = be * h * h;
-    double ftol = it->p.newton_tol * it->p.force_scale;
+    double ftol = it->p.force_tol * it->p.force_scale;
     set_frame(it, it->t + h);
     hd_assemble_linear(m, &it->frame, &it->sm);
-    /* predictor: constant acceleration */
-    for (int i = 0; i < nq; i++) {
-        it->qdd1[i] = it->qdd[i];
-        double a1 = (it->qdd[i] - am * it->acc[i]) / (1 - am);
-        it->q1[i] = it->q[i] + h * it->qd[i] + h * h * ((0.5 - be) * it->acc[i] + be * a1);
-        it->qd1[i] = it->qd[i] + h * ((1 - ga) * it->acc[i] + ga * a1);
-    }
-    memcpy(it->lambda1, it->lambda, (size_t)nc * sizeof(double));
-    if (!it->p.reuse_jacobian || it->factor_h != h) it->factor_valid = 0;
-    int fresh = 0;
-    double dprev = 0;
+    predict(it, h);
     for (int k = 0; k < it->p.max_iter; k++) {
-        int want_tangent = !it->factor_valid;
-        hd_assemble_nonlinear(m, &it->frame, it->q1, want_tangent, &it->sm);
+        hd_assemble_nonlinear(m, &it->frame, it->q1, 1, &it->sm);
+        it->stats.residuals++;
         hd_residual(m, &it->frame, &it->sm, it->q1, it->qd1, it->qdd1, it->lambda1, it->r);
         hd_constraint_residual(m, &it->frame, it->q1, it->phi);
         double rn = norm_inf(it->r, nq), pn = norm_inf(it->phi, nc);
@@ -168,29 +283,13 @@ static step_result try_step(hd_integrator *it, double h, double *res_out, int *i
             if (rn > it->stats.max_residual) it->stats.max_residual = rn;
             return STEP_OK;
         }
-        if (!it->factor_valid) {
-            hd_newton_matrix(m, &it->frame, &it->sm, bp, gp, 1, s, it->Ax);
-            if (hd_linsolve_factor(&it->ls, it->Ax, err) != HD_OK) return STEP_LINALG;
-            it->factor_valid = it->p.reuse_jacobian;
-            it->factor_h = h;
-            fresh = 1;
-        }
+        hd_newton_matrix(m, &it->frame, &it->sm, bp, gp, 1, s, it->Ax);
+        if (hd_linsolve_factor(&it->ls, it->Ax, err) != HD_OK) return STEP_LINALG;
         for (int i = 0; i < nq; i++) it->rhs[i] = -s * it->r[i];
         for (int c = 0; c < nc; c++) it->rhs[nq + c] = -it->phi[c];
         if (hd_linsolve_solve(&it->ls, it->rhs, err) != HD_OK) return STEP_LINALG;
         it->stats.newton_iterations++;
-        double dn = norm_inf(it->rhs, nq);
-        for (int i = 0; i < nq; i++) {
-            double d = it->rhs[i];
-            it->q1[i] += d;
-            it->qd1[i] += gp * d;
-            it->qdd1[i] += bp * d;
-        }
-        for (int c = 0; c < nc; c++) it->lambda1[c] -= it->rhs[nq + c] / s;
-        /* stale factors converge slowly: renew them (once per step is enough) */
-        if (it->p.reuse_jacobian && !fresh && k > 0 && (dn > 0.1 * dprev || k >= 3))
-            it->factor_valid = 0;
-        dprev = dn;
+        apply_update(it, gp, bp, s);
     }
     return STEP_SLOW;
 }
@@ -233,16 +332,27 @@ static hd_status advance(hd_integrator *it, double h, int depth, hd_error *err)
 {
     double res = 0;
     int iters = 0;
-    step_result sr = try_step(it, h, &res, &iters, err);
+    step_result sr = STEP_SLOW;
+    if (it->p.reuse_jacobian) {
+        sr = try_step_structured(it, h, &res, &iters, err);
+        if (sr != STEP_OK) it->stats.fallbacks++, it->block_valid = 0;
+    }
+    /* full Newton with the exact tangent: the default's fallback for strongly nonlinear
+     * states, or the method itself without reuse_jacobian */
+    if (sr != STEP_OK) sr = try_step(it, h, &res, &iters, err);
     if (sr == STEP_OK) {
         accept(it, h);
         return HD_OK;
     }
-    it->factor_valid = 0;
     if (depth < it->p.max_halvings) {
         it->stats.retries++;
+        /* the first half may succeed and the second fail: keep the state to go back to, so
+         * that a failed advance changes nothing (the outermost call restores) */
+        if (depth == 0) hd_integrator_save(it, &it->retry_save);
         hd_status st = advance(it, h / 2, depth + 1, err);
-        return st != HD_OK ? st : advance(it, h / 2, depth + 1, err);
+        if (st == HD_OK) st = advance(it, h / 2, depth + 1, err);
+        if (st != HD_OK && depth == 0) hd_integrator_restore(it, &it->retry_save);
+        return st;
     }
     char state[sizeof err->msg / 2];
     describe_state(it, state, sizeof state);

@@ -15,23 +15,40 @@
 #ifndef HD_INTEGRATOR_H
 #define HD_INTEGRATOR_H
 
+#include "hd_blocksolve.h"
 #include "hd_linsolve.h"
 #include "hd_model.h"
 
 typedef struct {
     double rho_inf;
-    double newton_tol;     /* relative to force_scale */
+    double newton_tol;     /* [m] on the update: the estimated iteration error left in the
+                            * coordinates at acceptance (structured solver) */
+    double force_tol;      /* relative to force_scale: the residual test of full Newton */
     double force_scale;    /* [N] a typical force of the model (weights); 1 if <= 0 */
+    double drift_tol;      /* refactor the structured solver when a section's length has
+                            * changed by this fraction since its factorisation */
     int max_iter;
-    int reuse_jacobian;
+    int reuse_jacobian;    /* 1: structured modified Newton (hd_blocksolve.h) with full
+                            * Newton as fallback; 0: full Newton with the exact tangent */
     int max_halvings;      /* 3: down to h / 8 */
 } hd_integrator_params;
 
 typedef struct {
     long steps, newton_iterations, retries;  /* LU counts: hd_linsolve */
+    long residuals;                   /* residual evaluations */
+    long block_factorizations;        /* of the structured solver */
+    long fallbacks;                   /* steps the structured solver handed to full Newton */
     double max_constraint_residual;   /* max |G q - g| over all accepted steps [m] */
-    double max_residual;              /* max unscaled residual at acceptance [N] */
+    double max_residual;              /* max unscaled residual where one was evaluated at
+                                       * acceptance (full Newton) [N] */
+    double max_update_error;          /* max estimated iteration error at acceptance [m] */
 } hd_integrator_stats;
+
+/* A copy of the accepted state (for co-simulation iterations that redo a step). */
+typedef struct {
+    double t;
+    double *mem;
+} hd_integrator_snapshot;
 
 typedef struct {
     const hd_model *m;
@@ -47,6 +64,14 @@ typedef struct {
     hd_linsolve ls;
     int factor_valid;               /* LU matches the current step size */
     double factor_h;
+    /* structured modified Newton */
+    hd_blocksolve bs;
+    double *scratch;
+    int block_valid;                /* block factors usable */
+    double block_h, block_l[HD_MAX_SECTIONS];  /* step and lengths they were made for */
+    double crate;                   /* measured contraction rate, < 0 unknown */
+    int since_check;                /* steps since the rate was last measured */
+    hd_integrator_snapshot retry_save;  /* the state before a halved step */
     hd_integrator_stats stats;
 } hd_integrator;
 
@@ -61,11 +86,6 @@ void hd_integrator_free(hd_integrator *it);
 hd_status hd_integrator_start(hd_integrator *it, double t0, const double *q0, const double *qd0,
                               hd_error *err);
 
-/* A copy of the accepted state (for co-simulation iterations that redo a step). */
-typedef struct {
-    double t;
-    double *mem;
-} hd_integrator_snapshot;
 
 hd_status hd_integrator_snapshot_alloc(const hd_integrator *it, hd_integrator_snapshot *s);
 void hd_integrator_save(const hd_integrator *it, hd_integrator_snapshot *s);

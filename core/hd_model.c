@@ -14,6 +14,7 @@ void hd_model_free(hd_model *m)
         hd_galerkin_free(&m->sec[s].gu);
         hd_galerkin_free(&m->sec[s].gy);
         free(m->sec[s].qw);
+        free(m->sec[s].ops_mem);
         free(m->sec_map[s]);
     }
     free(m->Ap);
@@ -99,6 +100,33 @@ static hd_status build_quadrature(hd_section *s)
     for (int g = 0; g < s->nq; g++) {
         hd_basis_eval(&s->bu, x[g], NULL, s->dU + (size_t)g * s->nu, NULL);
         hd_basis_eval(&s->by, x[g], NULL, s->dY + (size_t)g * s->ny, NULL);
+    }
+    return HD_OK;
+}
+
+/* Column-major copies for the kernels of the time step (hd_rope_ops.c, hd_blocksolve.c). */
+static hd_status build_ops(hd_section *s)
+{
+    size_t nu = (size_t)s->nu, ny = (size_t)s->ny, nq = (size_t)s->nq;
+    s->ops_mem = malloc((5 * (nu * nu + ny * ny) + nq * (nu + ny)) * sizeof(double));
+    if (!s->ops_mem) return HD_ESYSTEM;
+    double *p = s->ops_mem;
+    for (int f = 0; f < 2; f++) {
+        const hd_galerkin *g = f == 0 ? &s->gu : &s->gy;
+        const double *src[5] = {g->A, g->B, g->D, g->D1, g->Cc};
+        int n = g->n;
+        for (int k = 0; k < 5; k++) {
+            for (int i = 0; i < n; i++)
+                for (int j = 0; j < n; j++) p[(size_t)j * n + i] = src[k][(size_t)i * n + j];
+            (f == 0 ? s->opsU : s->opsY)[k] = p;
+            p += (size_t)n * n;
+        }
+    }
+    s->dUc = p;
+    s->dYc = p + nq * nu;
+    for (size_t g = 0; g < nq; g++) {
+        for (size_t j = 0; j < nu; j++) s->dUc[j * nq + g] = s->dU[g * nu + j];
+        for (size_t j = 0; j < ny; j++) s->dYc[j * nq + g] = s->dY[g * ny + j];
     }
     return HD_OK;
 }
@@ -237,7 +265,7 @@ hd_status hd_model_finalize(hd_model *m, hd_error *err)
         sc->off = off;
         off += sc->nu + sc->ny;
         if (hd_galerkin_build(&sc->gu, &sc->bu) || hd_galerkin_build(&sc->gy, &sc->by) ||
-            build_quadrature(sc) != HD_OK)
+            build_quadrature(sc) != HD_OK || build_ops(sc) != HD_OK)
             return hd_error_set(err, HD_ESYSTEM, "out of memory building section %s", sc->name);
     }
     m->n_q = off + m->n_body;

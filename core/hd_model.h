@@ -50,6 +50,12 @@ typedef struct {
     int nq;
     double *qw;                 /* nq weights on [0, 1] */
     double *dU, *dY;            /* nq x nu and nq x ny slopes phi_j'(xi_g) */
+    /* the same data laid out for the time step's kernels (hd_rope_ops.h): column-major
+     * copies of A, B, D, D1, Cc per family, and the slope tables column-major (one
+     * contiguous column of nq values per basis function) */
+    double *opsU[5], *opsY[5];
+    double *dUc, *dYc;
+    double *ops_mem;
 } hd_section;
 
 typedef struct {

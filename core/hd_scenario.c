@@ -101,8 +101,9 @@ static const hd_scenario_key keys[] = {
     DBL("numerics", "rho_inf", rho_inf, CLOSED(0, 1), 0.8, "-",
         "spectral radius at infinity (1: no numerical damping, 0: the most)"),
     DBL("numerics", "newton_tol", newton_tol,
-        RANGE(HD_RANGE_LO | HD_RANGE_LO_OPEN | HD_RANGE_HI, 0, 1e-3), 1e-10, "-",
-        "relative tolerance on the Newton update"),
+        RANGE(HD_RANGE_LO | HD_RANGE_LO_OPEN | HD_RANGE_HI, 0, 0.5), 0.01, "-",
+        "Newton stops when the iteration error left in the coordinates, estimated from the "
+        "contraction rate, is below this fraction of the step's first correction"),
     INT("numerics", "newton_max_iter", newton_max_iter, CLOSED(1, 100), 12,
         "Newton iterations per step before the step fails"),
     {.group = "numerics", .name = "reuse_jacobian", .type = HD_KEY_BOOL,

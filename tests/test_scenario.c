@@ -88,7 +88,7 @@ static void test_defaults(tally *t)
     CHECK(t, sc.R_d == 2.25 && sc.runout_u == 0.002 && sc.runout_y == 0.002 && sc.g == 9.81,
           "default drum and environment");
     CHECK(t, sc.N_u == 8 && sc.N_y == 8 && sc.h == 2e-3 && sc.rho_inf == 0.8 &&
-                 sc.newton_tol == 1e-10 && sc.newton_max_iter == 12 && sc.reuse_jacobian == 1,
+                 sc.newton_tol == 0.01 && sc.newton_max_iter == 12 && sc.reuse_jacobian == 1,
           "default numerics");
     CHECK(t, sc.output_rate == 100 && sc.output_points == 21 && sc.field_rate == 10,
           "default output");

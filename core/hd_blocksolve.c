@@ -1,0 +1,179 @@
+/* hd_blocksolve.c - block LU with a Schur complement on the constraints (hd_blocksolve.h). */
+#include "hd_blocksolve.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "hd_kernels.h"
+#include "hd_rope_ops.h"
+
+hd_status hd_blocksolve_init(hd_blocksolve *bs, const hd_model *m, hd_error *err)
+{
+    memset(bs, 0, sizeof *bs);
+    bs->m = m;
+    size_t dbl = 0, ints = 0;
+    int nmax = 0;
+    for (int s = 0; s < m->n_sec; s++)
+        for (int f = 0; f < 2; f++) {
+            const hd_section *sc = &m->sec[s];
+            hd_block *b = &bs->blk[bs->n_blocks++];
+            b->sec = s;
+            b->field = f;
+            b->n = f == HD_FIELD_U ? sc->nu : sc->ny;
+            b->off = sc->off + (f == HD_FIELD_U ? 0 : sc->nu);
+            dbl += 2 * (size_t)b->n * b->n + 1;
+            ints += (size_t)b->n;
+            if (b->n > nmax) nmax = b->n;
+        }
+    for (int c = 0; c < m->n_con; c++) {
+        const hd_constraint *k = &m->con[c];
+        bs->con_blk[c] = 2 * k->sec + (k->field == HD_FIELD_U ? 0 : 1);
+        dbl += 2 * (size_t)bs->blk[bs->con_blk[c]].n;
+    }
+    dbl += (size_t)nmax;
+    bs->mem = calloc(dbl ? dbl : 1, sizeof(double));
+    bs->imem = calloc(ints ? ints : 1, sizeof(int));
+    if (!bs->mem || !bs->imem) {
+        hd_blocksolve_free(bs);
+        return hd_error_set(err, HD_ESYSTEM, "out of memory for the block solver");
+    }
+    double *p = bs->mem;
+    int *ip = bs->imem;
+    bs->tmp = p, p += nmax;
+    for (int k = 0; k < bs->n_blocks; k++) {
+        hd_block *b = &bs->blk[k];
+        b->lu = p, p += (size_t)b->n * b->n;
+        b->inv = p, p += (size_t)b->n * b->n;
+        b->piv = ip, ip += b->n;
+        p += 1;
+    }
+    for (int c = 0; c < m->n_con; c++) {
+        const hd_block *b = &bs->blk[bs->con_blk[c]];
+        bs->g_row[c] = p, p += b->n;
+        bs->w_col[c] = p, p += b->n;
+        /* the constraint's G row restricted to its block (the basis values at the end) */
+        for (int t = m->con_start[c]; t < m->con_start[c + 1]; t++) {
+            int d = m->con_dof[t] - b->off;
+            if (d >= 0 && d < b->n) bs->g_row[c][d] = m->con_coef[t];
+        }
+    }
+    return HD_OK;
+}
+
+void hd_blocksolve_free(hd_blocksolve *bs)
+{
+    free(bs->mem);
+    free(bs->imem);
+    memset(bs, 0, sizeof *bs);
+}
+
+/* The body terms of constraint c: how many, their body indices and coefficients. */
+static int body_terms(const hd_model *m, int c, int *body, double *coef)
+{
+    int k = 0, first_body = m->n_q - m->n_body;
+    for (int t = m->con_start[c]; t < m->con_start[c + 1]; t++)
+        if (m->con_dof[t] >= first_body) {
+            body[k] = m->con_dof[t] - first_body;
+            coef[k++] = m->con_coef[t];
+        }
+    return k;
+}
+
+hd_status hd_blocksolve_factor(hd_blocksolve *bs, const hd_frame *fr, double cm, double cc,
+                               double s, unsigned sections, hd_error *err)
+{
+    const hd_model *m = bs->m;
+    for (int k = 0; k < bs->n_blocks; k++) {
+        hd_block *b = &bs->blk[k];
+        if (!(sections >> b->sec & 1u)) continue;
+        const hd_section *sc = &m->sec[b->sec];
+        hd_family_coef c;
+        hd_family_coefficients(sc, &fr->sec[b->sec], (hd_field)b->field, &c);
+        double *const *ops = b->field == HD_FIELD_U ? sc->opsU : sc->opsY;
+        /* cm M + cc C + K = (cm rho l + cc c l) A + (cc 2 rho v + k_B) B + k_D D + k_D1 D1 + k_C Cc */
+        hd_combine5(b->n * b->n, ops[0], s * (cm * c.cA_acc + cc * c.cA_vel), ops[1],
+                    s * (cc * c.cB_vel + c.cB_pos), ops[2], s * c.kD, ops[3], s * c.kD1, ops[4],
+                    s * c.kC, b->lu);
+        int bad = hd_lu_factor(b->n, b->lu, b->piv);
+        if (bad)
+            return hd_error_set(err, HD_ENUMERIC,
+                                "the iteration matrix of section %s (%s) is singular at column %d",
+                                sc->name, b->field == HD_FIELD_U ? "u" : "y", bad);
+        for (int j = 0; j < b->n; j++) {
+            double *col = b->inv + (size_t)j * b->n;
+            memset(col, 0, (size_t)b->n * sizeof(double));
+            col[j] = 1.0;
+            hd_lu_solve(b->n, b->lu, b->piv, col);
+        }
+    }
+    for (int b = 0; b < m->n_body; b++) {
+        bs->body_d[b] = s * (cm * fr->body_m[b] + cc * m->body[b].c + m->body[b].k);
+        if (!(bs->body_d[b] != 0.0))
+            return hd_error_set(err, HD_ENUMERIC, "the iteration matrix of body %s is singular",
+                                m->body[b].name);
+    }
+    int nc = m->n_con;
+    for (int c = 0; c < nc; c++) {
+        const hd_block *b = &bs->blk[bs->con_blk[c]];
+        if (!(sections >> b->sec & 1u)) continue;
+        memset(bs->w_col[c], 0, (size_t)b->n * sizeof(double));
+        hd_gemv_add(b->n, b->n, b->inv, bs->g_row[c], bs->w_col[c]);
+    }
+    /* Z = G A^-1 G^T, column-major */
+    for (int j = 0; j < nc; j++) {
+        int bj[2];
+        double cj[2];
+        int nj = body_terms(m, j, bj, cj);
+        for (int i = 0; i < nc; i++) {
+            double z = 0;
+            if (bs->con_blk[i] == bs->con_blk[j])
+                z = hd_dot(bs->blk[bs->con_blk[i]].n, bs->g_row[i], bs->w_col[j]);
+            int bi[2];
+            double ci[2];
+            int ni = body_terms(m, i, bi, ci);
+            for (int p = 0; p < ni; p++)
+                for (int q = 0; q < nj; q++)
+                    if (bi[p] == bj[q]) z += ci[p] * cj[q] / bs->body_d[bi[p]];
+            bs->Z[j * nc + i] = z;
+        }
+    }
+    if (nc > 0 && hd_lu_factor(nc, bs->Z, bs->Zpiv))
+        return hd_error_set(err, HD_ENUMERIC, "the constraints are dependent (Schur complement singular)");
+    bs->n_factor++;
+    return HD_OK;
+}
+
+void hd_blocksolve_solve(hd_blocksolve *bs, double *b)
+{
+    const hd_model *m = bs->m;
+    int nq = m->n_q, nc = m->n_con;
+    for (int k = 0; k < bs->n_blocks; k++) {
+        hd_block *bl = &bs->blk[k];
+        double *x = b + bl->off;
+        memcpy(bs->tmp, x, (size_t)bl->n * sizeof(double));
+        memset(x, 0, (size_t)bl->n * sizeof(double));
+        hd_gemv_add(bl->n, bl->n, bl->inv, bs->tmp, x);
+    }
+    for (int k = 0; k < m->n_body; k++) b[hd_model_body_dof(m, k)] /= bs->body_d[k];
+    /* z = G x0 - c */
+    double *y = bs->y;
+    for (int c = 0; c < nc; c++) {
+        double z = -b[nq + c];
+        for (int t = m->con_start[c]; t < m->con_start[c + 1]; t++) z += m->con_coef[t] * b[m->con_dof[t]];
+        y[c] = z;
+    }
+    if (nc > 0) hd_lu_solve(nc, bs->Z, bs->Zpiv, y);
+    /* x = x0 - W y */
+    int first_body = nq - m->n_body;
+    for (int c = 0; c < nc; c++) {
+        const hd_block *bl = &bs->blk[bs->con_blk[c]];
+        double yc = y[c], *x = b + bl->off;
+        const double *w = bs->w_col[c];
+        for (int i = 0; i < bl->n; i++) x[i] -= w[i] * yc;
+        for (int t = m->con_start[c]; t < m->con_start[c + 1]; t++) {
+            int d = m->con_dof[t];
+            if (d >= first_body) b[d] -= m->con_coef[t] / bs->body_d[d - first_body] * yc;
+        }
+        b[nq + c] = yc;
+    }
+}

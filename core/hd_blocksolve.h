@@ -1,0 +1,59 @@
+/* hd_blocksolve.h - the Newton matrix of the time step solved by its structure.
+ *
+ * Without the (small) tangent of the nonlinear coupling, the iteration matrix
+ *     s (beta' M + gamma' C + K)
+ * is block diagonal: one dense block per rope section and family (u or y) and one scalar per
+ * body coordinate. The constraints border it, [A G^T; G 0]. With W = A^-1 G^T and the
+ * constraint Schur complement Z = G W (n_con x n_con, here 14 x 14), the solve is
+ *     x0 = A^-1 r,   Z y = G x0 - c,   x = x0 - W y,
+ * i.e. one dense LU solve per block, a 14 x 14 solve and a few axpys. The blocks come
+ * straight from the constant Galerkin integrals (hd_rope_ops.h) and the frame's
+ * coefficients, so nothing is assembled in a sparse matrix. See docs/model.md, "Time
+ * integration". */
+#ifndef HD_BLOCKSOLVE_H
+#define HD_BLOCKSOLVE_H
+
+#include "hd_model.h"
+
+typedef struct {
+    int off, n;          /* first global coordinate and size */
+    int sec, field;      /* owner: section and family (HD_FIELD_U / HD_FIELD_Y) */
+    double *inv;         /* n x n column-major inverse of the block: the solves of a step are
+                          * then plain matrix-vector products, which vectorise far better
+                          * than triangular solves (the blocks are mass-dominated and well
+                          * conditioned; the Newton iteration corrects any rounding) */
+    double *lu;          /* scratch for the factorisation */
+    int *piv;
+} hd_block;
+
+typedef struct {
+    const hd_model *m;
+    int n_blocks;
+    hd_block blk[2 * HD_MAX_SECTIONS];
+    double body_d[HD_MAX_BODIES];     /* scalar body blocks */
+    /* constraint c: its block, its G row on that block (dense) and W = A^-1 G^T */
+    int con_blk[HD_MAX_CONSTRAINTS];
+    double *g_row[HD_MAX_CONSTRAINTS], *w_col[HD_MAX_CONSTRAINTS];
+    double Z[HD_MAX_CONSTRAINTS * HD_MAX_CONSTRAINTS];
+    int Zpiv[HD_MAX_CONSTRAINTS];
+    double y[HD_MAX_CONSTRAINTS];
+    double *tmp;         /* one block's right-hand side */
+    double *mem;
+    int *imem;
+    long n_factor;
+} hd_blocksolve;
+
+hd_status hd_blocksolve_init(hd_blocksolve *bs, const hd_model *m, hd_error *err);
+void hd_blocksolve_free(hd_blocksolve *bs);
+
+/* Factors s (cm M + cc C + K) of frame fr (no nonlinear tangent) and its Schur complement.
+ * sections: bit k set = refactor the blocks of section k; the other sections keep their
+ * factors (their coefficients drift slowly; the Schur complement and the bodies are always
+ * renewed). Pass ~0u after a change of cm, cc or s. */
+hd_status hd_blocksolve_factor(hd_blocksolve *bs, const hd_frame *fr, double cm, double cc,
+                               double s, unsigned sections, hd_error *err);
+
+/* Solves [A G^T; G 0] [x; y] = [b_q; b_c] in place (b has n_q + n_con entries). */
+void hd_blocksolve_solve(hd_blocksolve *bs, double *b);
+
+#endif

@@ -1,0 +1,97 @@
+/* hd_rope_ops.c - the time step's residual from the constant integrals (hd_rope_ops.h). */
+#include "hd_rope_ops.h"
+
+#include <string.h>
+
+#include "hd_kernels.h"
+
+void hd_family_coefficients(const hd_section *sc, const hd_section_frame *f, hd_field field,
+                            hd_family_coef *c)
+{
+    double rho = sc->rho, l = f->l, v = f->v, a = f->a;
+    double damping = field == HD_FIELD_U ? sc->c_u : sc->c_y;
+    c->cA_acc = rho * l;
+    c->cA_vel = damping * l;
+    c->cB_vel = 2 * rho * v;
+    c->cB_pos = rho * (a - 2 * v * v / l) + damping * v;
+    c->kC = rho * v * v / l;
+    c->kD = field == HD_FIELD_U ? sc->EA / l : f->T0 / l;
+    c->kD1 = field == HD_FIELD_U ? 0.0 : f->T1 / l;
+}
+
+int hd_residual_scratch_size(const hd_model *m)
+{
+    int need = 0;
+    for (int s = 0; s < m->n_sec; s++) {
+        const hd_section *sc = &m->sec[s];
+        int n = sc->nu > sc->ny ? sc->nu : sc->ny, k = 4 * sc->nq + 2 * n;
+        if (k > need) need = k;
+    }
+    return need;
+}
+
+/* Linear part of one family into r (overwrites). */
+static void family_linear(const hd_section *sc, const hd_family_coef *c, int field, const double *q,
+                          const double *qd, const double *qdd, double *r, double *w)
+{
+    int n = field == HD_FIELD_U ? sc->nu : sc->ny;
+    double *const *ops = field == HD_FIELD_U ? sc->opsU : sc->opsY;
+    double *w1 = w, *w2 = w + n;
+    for (int i = 0; i < n; i++) {
+        w1[i] = c->cA_acc * qdd[i] + c->cA_vel * qd[i];
+        w2[i] = c->cB_vel * qd[i] + c->cB_pos * q[i];
+    }
+    hd_gemv_family(n, ops[0], w1, ops[1], w2, ops[2], c->kD, field == HD_FIELD_U ? NULL : ops[3],
+                   c->kD1, ops[4], c->kC, q, r);
+}
+
+/* Coupling forces (hd_assemble_nonlinear's formulas) added to ru, ry. */
+static void coupling(const hd_section *sc, double l, const double *qu, const double *qy,
+                     double *ru, double *ry, double *w)
+{
+    int nu = sc->nu, ny = sc->ny, nq = sc->nq;
+    double *U = w, *Y = w + nq, *su = w + 2 * nq, *sy = w + 3 * nq;
+    memset(Y, 0, (size_t)nq * sizeof(double));
+    hd_gemv_add(nq, ny, sc->dYc, qy, Y);
+    int any = 0;
+    for (int g = 0; g < nq; g++) any |= Y[g] != 0.0;
+    if (!any) return;  /* no lateral slope anywhere: no coupling */
+    memset(U, 0, (size_t)nq * sizeof(double));
+    hd_gemv_add(nq, nu, sc->dUc, qu, U);
+    double c2 = sc->EA / (l * l), c3 = sc->EA / (2 * l * l * l);
+    for (int g = 0; g < nq; g++) {
+        double wg = sc->qw[g], y = Y[g];
+        su[g] = wg * 0.5 * c2 * y * y;
+        sy[g] = wg * (c2 * U[g] * y + c3 * y * y * y);
+    }
+    hd_gemtv_add(nq, nu, sc->dUc, su, ru);
+    hd_gemtv_add(nq, ny, sc->dYc, sy, ry);
+}
+
+void hd_residual_direct(const hd_model *m, const hd_frame *fr, const double *q, const double *qd,
+                        const double *qdd, const double *lambda, double *r, double *scratch)
+{
+    for (int s = 0; s < m->n_sec; s++) {
+        const hd_section *sc = &m->sec[s];
+        const hd_section_frame *f = &fr->sec[s];
+        int o = sc->off, nu = sc->nu, oy = o + nu;
+        hd_family_coef cu, cy;
+        hd_family_coefficients(sc, f, HD_FIELD_U, &cu);
+        hd_family_coefficients(sc, f, HD_FIELD_Y, &cy);
+        double *ru = r + o, *ry = r + oy;
+        memset(ru, 0, (size_t)(nu + sc->ny) * sizeof(double));
+        /* Q = -rho a l b: the inertial load of the nominal acceleration */
+        double qa = sc->rho * f->a * f->l;
+        for (int i = 0; i < nu; i++) ru[i] = qa * sc->gu.b[i];
+        family_linear(sc, &cu, HD_FIELD_U, q + o, qd + o, qdd + o, ru, scratch);
+        family_linear(sc, &cy, HD_FIELD_Y, q + oy, qd + oy, qdd + oy, ry, scratch);
+        coupling(sc, f->l, q + o, q + oy, ru, ry, scratch);
+    }
+    for (int b = 0; b < m->n_body; b++) {
+        int d = hd_model_body_dof(m, b);
+        r[d] = fr->body_m[b] * qdd[d] + m->body[b].c * qd[d] + m->body[b].k * q[d] - fr->body_f[b];
+    }
+    for (int c = 0; c < m->n_con; c++)
+        for (int t = m->con_start[c]; t < m->con_start[c + 1]; t++)
+            r[m->con_dof[t]] -= m->con_coef[t] * lambda[c];
+}

@@ -1,0 +1,36 @@
+/* hd_rope_ops.h - the residual of the time step straight from the constant Galerkin
+ * integrals, without assembling M, C and K.
+ *
+ * Per family the matrices are affine in the frame's coefficients (docs/model.md,
+ * "Discretisation"):
+ *     M q'' + C q' + K q = A (rho l q'' + c l q') + B (2 rho v q' + k_B q)
+ *                          + k_D D q + k_D1 D1 q + k_C Cc q,
+ * k_B = rho (a - 2 v^2 / l) + c v,  k_C = rho v^2 / l,  k_D = EA / l (u) or T0 / l (y),
+ * k_D1 = 0 (u) or T1 / l (y). hd_model_finalize keeps column-major copies of A, B, D, D1, Cc
+ * and of the quadrature slope tables, so one residual is a few vectorised passes over
+ * memory that stays in cache. The nonlinear coupling forces are the same as in
+ * hd_assemble_nonlinear (same quadrature, same formulas). */
+#ifndef HD_ROPE_OPS_H
+#define HD_ROPE_OPS_H
+
+#include "hd_model.h"
+
+/* Frame coefficients of one family (see above). */
+typedef struct {
+    double cA_acc, cA_vel;  /* A (cA_acc q'' + cA_vel q') */
+    double cB_vel, cB_pos;  /* B (cB_vel q' + cB_pos q) */
+    double kD, kD1, kC;
+} hd_family_coef;
+
+void hd_family_coefficients(const hd_section *sc, const hd_section_frame *f, hd_field field,
+                            hd_family_coef *c);
+
+/* Scratch doubles hd_residual_direct needs for model m. */
+int hd_residual_scratch_size(const hd_model *m);
+
+/* r = M q'' + C q' + K q + f(q) - Q - G^T lambda at frame fr (equals hd_residual after
+ * hd_assemble_linear and hd_assemble_nonlinear, up to rounding). */
+void hd_residual_direct(const hd_model *m, const hd_frame *fr, const double *q, const double *qd,
+                        const double *qdd, const double *lambda, double *r, double *scratch);
+
+#endif
