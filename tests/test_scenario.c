@@ -11,34 +11,8 @@
 
 #include "hd_profile.h"
 #include "hd_scenario.h"
+#include "test_util.h"
 
-typedef struct {
-    int passed, failed;
-} tally;
-
-static void check_(tally *t, int ok, int line, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 4, 5)))
-#endif
-    ;
-
-static void check_(tally *t, int ok, int line, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    printf("%s ", ok ? "ok  " : "FAIL");
-    vprintf(fmt, ap);
-    va_end(ap);
-    if (ok) {
-        t->passed++;
-        printf("\n");
-    } else {
-        t->failed++;
-        printf("   [test_scenario.c:%d]\n", line);
-    }
-}
-
-#define CHECK(t, cond, ...) check_((t), (cond) != 0, __LINE__, __VA_ARGS__)
 
 static int close_rel(double x, double ref, double rel)
 {
@@ -66,50 +40,50 @@ static const hd_scenario_key *first_difference(const hd_scenario *a, const hd_sc
 
 /* ---- defaults and derived quantities ----------------------------------------------------- */
 
-static void test_defaults(tally *t)
+static void test_defaults(void)
 {
     hd_scenario sc;
     hd_scenario_default(&sc);
     hd_error err = {0};
     hd_status st = hd_scenario_validate(&sc, &err);
-    CHECK(t, st == HD_OK, "defaults validate (%s)", st == HD_OK ? "" : err.msg);
-    CHECK(t, sc.variant == HD_VARIANT_TENSIONED, "default variant is tensioned");
-    CHECK(t, sc.rho == 9.56 && sc.n_ropes == 4 && sc.E == 1.02e11 && sc.d == 0.048,
+    CHECK(st == HD_OK, "defaults validate (%s)", st == HD_OK ? "" : err.msg);
+    CHECK(sc.variant == HD_VARIANT_TENSIONED, "default variant is tensioned");
+    CHECK(sc.rho == 9.56 && sc.n_ropes == 4 && sc.E == 1.02e11 && sc.d == 0.048,
           "default rope rho 9.56, count 4, E 1.02e11, d 0.048");
-    CHECK(t, sc.c_u == 2.6 && sc.c_y == 0.4, "default rope damping c_u 2.6, c_y 0.4");
-    CHECK(t, sc.m_c1 == 61000 && sc.m_c2 == 61000 && sc.k_c == 2.1e5 && sc.c_c == 1.4e4,
+    CHECK(sc.c_u == 2.6 && sc.c_y == 0.4, "default rope damping c_u 2.6, c_y 0.4");
+    CHECK(sc.m_c1 == 61000 && sc.m_c2 == 61000 && sc.k_c == 2.1e5 && sc.c_c == 1.4e4,
           "default conveyances");
-    CHECK(t, sc.m_p == 4000 && sc.r_p == 2.25 && sc.J_p == 0 && sc.F_T == 7e4 && sc.c_p == 0,
+    CHECK(sc.m_p == 4000 && sc.r_p == 2.25 && sc.J_p == 0 && sc.F_T == 7e4 && sc.c_p == 0,
           "default pulley");
-    CHECK(t, sc.l1_initial == 853 && sc.l1_final == 30 && sc.l2_initial == 30,
+    CHECK(sc.l1_initial == 853 && sc.l1_final == 30 && sc.l2_initial == 30,
           "default geometry");
-    CHECK(t, sc.v_max == 13.66 && sc.a_max == 0.75 && sc.j_max == 0 && sc.t_after == 0,
+    CHECK(sc.v_max == 13.66 && sc.a_max == 0.75 && sc.j_max == 0 && sc.t_after == 0,
           "default motion");
-    CHECK(t, sc.R_d == 2.25 && sc.runout_u == 0.002 && sc.runout_y == 0.002 && sc.g == 9.81,
+    CHECK(sc.R_d == 2.25 && sc.runout_u == 0.002 && sc.runout_y == 0.002 && sc.g == 9.81,
           "default drum and environment");
-    CHECK(t, sc.N_u == 8 && sc.N_y == 8 && sc.h == 2e-3 && sc.rho_inf == 0.8 &&
+    CHECK(sc.N_u == 8 && sc.N_y == 8 && sc.h == 2e-3 && sc.rho_inf == 0.8 &&
                  sc.newton_tol == 0.01 && sc.newton_max_iter == 12 && sc.reuse_jacobian == 1,
           "default numerics");
-    CHECK(t, sc.output_rate == 100 && sc.output_points == 21 && sc.field_rate == 10,
+    CHECK(sc.output_rate == 100 && sc.output_points == 21 && sc.field_rate == 10,
           "default output");
 }
 
-static void test_derived(tally *t)
+static void test_derived(void)
 {
     hd_scenario sc;
     hd_scenario_default(&sc);
-    CHECK(t, close_rel(hd_scenario_rho_section(&sc), 38.24, 1e-14), "rho_section = 38.24 (%.15g)",
+    CHECK(close_rel(hd_scenario_rho_section(&sc), 38.24, 1e-14), "rho_section = 38.24 (%.15g)",
           hd_scenario_rho_section(&sc));
-    CHECK(t, close_rel(hd_scenario_EA_section(&sc), 7.383e8, 1e-4), "EA_section = 7.383e8 (%.7g)",
+    CHECK(close_rel(hd_scenario_EA_section(&sc), 7.383e8, 1e-4), "EA_section = 7.383e8 (%.7g)",
           hd_scenario_EA_section(&sc));
-    CHECK(t, close_rel(hd_scenario_J_p(&sc), 4000 * 2.25 * 2.25 / 2, 1e-15),
+    CHECK(close_rel(hd_scenario_J_p(&sc), 4000 * 2.25 * 2.25 / 2, 1e-15),
           "J_p = 0 gives the solid disc m_p r_p^2 / 2 = 10125 (%.10g)", hd_scenario_J_p(&sc));
     sc.J_p = 1234.5;
-    CHECK(t, hd_scenario_J_p(&sc) == 1234.5, "J_p > 0 is used as given");
-    CHECK(t, hd_scenario_loop_length(&sc) == 883, "loop length = 853 + 30 = 883");
+    CHECK(hd_scenario_J_p(&sc) == 1234.5, "J_p > 0 is used as given");
+    CHECK(hd_scenario_loop_length(&sc) == 883, "loop length = 853 + 30 = 883");
 }
 
-static void test_key_table(tally *t)
+static void test_key_table(void)
 {
     size_t n;
     const hd_scenario_key *k = hd_scenario_keys(&n);
@@ -122,30 +96,30 @@ static void test_key_table(tally *t)
             if (strcmp(k[j].group, k[i].group) == 0 && strcmp(k[i - 1].group, k[i].group) != 0)
                 contiguous = 0;
     }
-    CHECK(t, n == 39, "the table has 39 keys (%zu)", n);
-    CHECK(t, defaults_ok, "every default is inside its key's range");
-    CHECK(t, unique, "every key is found by group and name, no duplicates");
-    CHECK(t, documented, "every key has a unit and a doc line");
-    CHECK(t, contiguous, "groups are contiguous in the table");
-    CHECK(t, hd_scenario_key_find("pulley", "mass") == NULL, "unknown keys are not found");
+    CHECK(n == 39, "the table has 39 keys (%zu)", n);
+    CHECK(defaults_ok, "every default is inside its key's range");
+    CHECK(unique, "every key is found by group and name, no duplicates");
+    CHECK(documented, "every key has a unit and a doc line");
+    CHECK(contiguous, "groups are contiguous in the table");
+    CHECK(hd_scenario_key_find("pulley", "mass") == NULL, "unknown keys are not found");
 
     char buf[64];
     hd_scenario_format_number(buf, sizeof buf, 0.1);
-    CHECK(t, strcmp(buf, "0.1") == 0, "0.1 prints as 0.1 (%s)", buf);
+    CHECK(strcmp(buf, "0.1") == 0, "0.1 prints as 0.1 (%s)", buf);
     hd_scenario_format_number(buf, sizeof buf, 1e-10);
-    CHECK(t, strcmp(buf, "1e-10") == 0, "1e-10 prints as 1e-10 (%s)", buf);
+    CHECK(strcmp(buf, "1e-10") == 0, "1e-10 prints as 1e-10 (%s)", buf);
     hd_scenario_format_number(buf, sizeof buf, 0.1 + 0.2);
-    CHECK(t, strtod(buf, NULL) == 0.1 + 0.2 && strlen(buf) == 19,
+    CHECK(strtod(buf, NULL) == 0.1 + 0.2 && strlen(buf) == 19,
           "0.1 + 0.2 needs 17 digits (%s)", buf);
     hd_scenario_format_number(buf, sizeof buf, 2.0 / 3.0);
-    CHECK(t, strtod(buf, NULL) == 2.0 / 3.0, "2/3 round-trips (%s)", buf);
+    CHECK(strtod(buf, NULL) == 2.0 / 3.0, "2/3 round-trips (%s)", buf);
 }
 
 /* ---- motion profile ---------------------------------------------------------------------- */
 
 /* Samples the whole trip: bounds, monotonicity, and central differences of s against v (and
  * of v against a when the profile is an S-curve, whose a is continuous). */
-static void check_profile_samples(tally *t, const hd_profile *p, const char *label)
+static void check_profile_samples(const hd_profile *p, const char *label)
 {
     const double dt = 1e-4;
     double s_prev = 0, err_v = 0, err_a = 0, a_abs = 0, v_top = 0;
@@ -164,22 +138,22 @@ static void check_profile_samples(tally *t, const hd_profile *p, const char *lab
         a_abs = fmax(a_abs, fabs(a));
         v_top = fmax(v_top, v);
     }
-    CHECK(t, bounded, "%s: 0 <= s <= distance, 0 <= v <= v_max, |a| <= a_max", label);
-    CHECK(t, monotone, "%s: s never decreases", label);
+    CHECK(bounded, "%s: 0 <= s <= distance, 0 <= v <= v_max, |a| <= a_max", label);
+    CHECK(monotone, "%s: s never decreases", label);
     /* a jump of a across dt costs at most a_max dt / 2 in the trapezoid's difference */
-    CHECK(t, err_v < 1e-4, "%s: central difference of s matches v (max error %.2g)", label,
+    CHECK(err_v < 1e-4, "%s: central difference of s matches v (max error %.2g)", label,
           err_v);
     if (p->j_max > 0)
-        CHECK(t, err_a < 1e-4, "%s: central difference of v matches a (max error %.2g)", label,
+        CHECK(err_a < 1e-4, "%s: central difference of v matches a (max error %.2g)", label,
               err_a);
     /* the 0.01 s sampling may step over a sharp peak by up to j_max * 0.01 */
-    CHECK(t, a_abs <= p->a_peak * (1 + 1e-12) && a_abs >= p->a_peak - p->j_max * 0.01 - 1e-12,
+    CHECK(a_abs <= p->a_peak * (1 + 1e-12) && a_abs >= p->a_peak - p->j_max * 0.01 - 1e-12,
           "%s: the largest |a| is a_peak = %g (%.6g)", label, p->a_peak, a_abs);
-    CHECK(t, v_top == p->v_max, "%s: v reaches v_max exactly", label);
+    CHECK(v_top == p->v_max, "%s: v reaches v_max exactly", label);
 }
 
 /* Values on both sides of every phase boundary: s and v continuous, a as well for S-curves. */
-static void check_profile_boundaries(tally *t, const hd_profile *p, const char *label)
+static void check_profile_boundaries(const hd_profile *p, const char *label)
 {
     const double eps = 1e-9;
     double tb[] = {0,
@@ -199,93 +173,93 @@ static void check_profile_boundaries(tally *t, const hd_profile *p, const char *
         jump_v = fmax(jump_v, fabs(v2 - v1) - 2 * eps * p->a_max);
         jump_a = fmax(jump_a, fabs(a2 - a1) - 2 * eps * p->j_max);
     }
-    CHECK(t, jump_s < 1e-9, "%s: s continuous at the phase boundaries (%.2g)", label, jump_s);
-    CHECK(t, jump_v < 1e-9, "%s: v continuous at the phase boundaries (%.2g)", label, jump_v);
+    CHECK(jump_s < 1e-9, "%s: s continuous at the phase boundaries (%.2g)", label, jump_s);
+    CHECK(jump_v < 1e-9, "%s: v continuous at the phase boundaries (%.2g)", label, jump_v);
     if (p->j_max > 0)
-        CHECK(t, jump_a < 1e-9, "%s: a continuous at the phase boundaries (%.2g)", label, jump_a);
+        CHECK(jump_a < 1e-9, "%s: a continuous at the phase boundaries (%.2g)", label, jump_a);
 
     double s, v, a;
     hd_profile_eval(p, p->t_trip, &s, &v, &a);
-    CHECK(t, s == p->distance && v == 0 && a == 0, "%s: s(t_trip) == distance exactly, at rest",
+    CHECK(s == p->distance && v == 0 && a == 0, "%s: s(t_trip) == distance exactly, at rest",
           label);
     hd_profile_eval(p, p->t_trip + 10, &s, &v, &a);
-    CHECK(t, s == p->distance && v == 0 && a == 0, "%s: holds still after the trip", label);
+    CHECK(s == p->distance && v == 0 && a == 0, "%s: holds still after the trip", label);
     hd_profile_eval(p, -3, &s, &v, &a);
-    CHECK(t, s == 0 && v == 0 && a == 0, "%s: at rest before the start", label);
+    CHECK(s == 0 && v == 0 && a == 0, "%s: at rest before the start", label);
     hd_profile_eval(p, p->t_acc + 0.5 * p->t_cruise, &s, &v, &a);
-    CHECK(t, v == p->v_max && a == 0 && close_rel(s, p->distance / 2, 1e-12),
+    CHECK(v == p->v_max && a == 0 && close_rel(s, p->distance / 2, 1e-12),
           "%s: cruising at v_max through the middle of the trip", label);
 }
 
-static void test_profile_trapezoid(tally *t)
+static void test_profile_trapezoid(void)
 {
     hd_profile p;
     hd_error err = {0};
     hd_status st = hd_profile_init(&p, 853 - 30, 13.66, 0.75, 0, &err);
-    CHECK(t, st == HD_OK, "trapezoidal profile at defaults initialises");
+    CHECK(st == HD_OK, "trapezoidal profile at defaults initialises");
     if (st != HD_OK)
         return;
     double t_acc = 13.66 / 0.75, t_trip = 2 * t_acc + (823 - 13.66 * 13.66 / 0.75) / 13.66;
-    CHECK(t, close_rel(p.t_acc, t_acc, 1e-14), "t_acc = 13.66 / 0.75 = 18.213 s (%.6g)", p.t_acc);
-    CHECK(t, close_rel(p.t_trip, t_trip, 1e-14) && fabs(p.t_trip - 78.46) < 0.01,
+    CHECK(close_rel(p.t_acc, t_acc, 1e-14), "t_acc = 13.66 / 0.75 = 18.213 s (%.6g)", p.t_acc);
+    CHECK(close_rel(p.t_trip, t_trip, 1e-14) && fabs(p.t_trip - 78.46) < 0.01,
           "t_trip = 78.46 s (%.6g)", p.t_trip);
-    CHECK(t, p.t_jerk == 0 && p.a_peak == 0.75, "no jerk ramps, a_peak = a_max");
+    CHECK(p.t_jerk == 0 && p.a_peak == 0.75, "no jerk ramps, a_peak = a_max");
     double s, v, a;
     hd_profile_eval(&p, 10, &s, &v, &a);
-    CHECK(t, close_rel(s, 0.75 * 100 / 2, 1e-14) && close_rel(v, 7.5, 1e-14) && a == 0.75,
+    CHECK(close_rel(s, 0.75 * 100 / 2, 1e-14) && close_rel(v, 7.5, 1e-14) && a == 0.75,
           "s = a t^2 / 2 while accelerating");
-    check_profile_samples(t, &p, "trapezoid");
-    check_profile_boundaries(t, &p, "trapezoid");
+    check_profile_samples(&p, "trapezoid");
+    check_profile_boundaries(&p, "trapezoid");
 }
 
-static void test_profile_scurve(tally *t)
+static void test_profile_scurve(void)
 {
     hd_profile p;
     hd_error err = {0};
     hd_status st = hd_profile_init(&p, 823, 13.66, 0.75, 0.5, &err);
-    CHECK(t, st == HD_OK, "S-curve profile initialises");
+    CHECK(st == HD_OK, "S-curve profile initialises");
     if (st != HD_OK)
         return;
-    CHECK(t, close_rel(p.t_jerk, 1.5, 1e-14) && close_rel(p.t_acc, 13.66 / 0.75 + 1.5, 1e-14),
+    CHECK(close_rel(p.t_jerk, 1.5, 1e-14) && close_rel(p.t_acc, 13.66 / 0.75 + 1.5, 1e-14),
           "S-curve: t_jerk = a/j = 1.5 s, t_acc = v/a + a/j (%.6g)", p.t_acc);
     double s, v, a;
     hd_profile_eval(&p, 1.0, &s, &v, &a);
-    CHECK(t, close_rel(a, 0.5, 1e-14) && close_rel(v, 0.25, 1e-14) && close_rel(s, 0.5 / 6, 1e-14),
+    CHECK(close_rel(a, 0.5, 1e-14) && close_rel(v, 0.25, 1e-14) && close_rel(s, 0.5 / 6, 1e-14),
           "S-curve: a = j t, v = j t^2/2, s = j t^3/6 in the first ramp");
-    check_profile_samples(t, &p, "S-curve");
-    check_profile_boundaries(t, &p, "S-curve");
+    check_profile_samples(&p, "S-curve");
+    check_profile_boundaries(&p, "S-curve");
 
     /* v_max < a_max^2 / j_max: the acceleration peaks below a_max */
     st = hd_profile_init(&p, 50, 1.0, 0.75, 0.5, &err);
-    CHECK(t, st == HD_OK, "triangular-acceleration S-curve initialises");
+    CHECK(st == HD_OK, "triangular-acceleration S-curve initialises");
     if (st != HD_OK)
         return;
-    CHECK(t, close_rel(p.a_peak, sqrt(0.5), 1e-14) && close_rel(p.t_acc, 2 * sqrt(2.0), 1e-14),
+    CHECK(close_rel(p.a_peak, sqrt(0.5), 1e-14) && close_rel(p.t_acc, 2 * sqrt(2.0), 1e-14),
           "triangular: a_peak = sqrt(v j) = 0.7071, t_acc = 2 sqrt(v/j) (%.6g)", p.t_acc);
-    check_profile_samples(t, &p, "triangular S-curve");
-    check_profile_boundaries(t, &p, "triangular S-curve");
+    check_profile_samples(&p, "triangular S-curve");
+    check_profile_boundaries(&p, "triangular S-curve");
 }
 
-static void test_profile_errors(tally *t)
+static void test_profile_errors(void)
 {
     hd_profile p;
     hd_error err = {0};
     hd_status st = hd_profile_init(&p, 100, 13.66, 0.75, 0, &err);
-    CHECK(t, st == HD_EINPUT && contains(err.msg, "motion.v_max") && contains(err.msg, "248.8"),
+    CHECK(st == HD_EINPUT && contains(err.msg, "motion.v_max") && contains(err.msg, "248.8"),
           "too short a travel is refused: %s", err.msg);
     st = hd_profile_init(&p, 100, 13.66, 0.75, 0.5, &err);
-    CHECK(t, st == HD_EINPUT && contains(err.msg, "motion.j_max = 0.5"),
+    CHECK(st == HD_EINPUT && contains(err.msg, "motion.j_max = 0.5"),
           "too short for the S-curve is refused: %s", err.msg);
     st = hd_profile_init(&p, 13.66 * 13.66 / 0.75, 13.66, 0.75, 0, &err);
-    CHECK(t, st == HD_OK && p.t_cruise == 0, "a travel with no cruise at all is accepted");
+    CHECK(st == HD_OK && p.t_cruise == 0, "a travel with no cruise at all is accepted");
     st = hd_profile_init(&p, 823, 13.66, 0, 0, &err);
-    CHECK(t, st == HD_EINPUT && contains(err.msg, "motion.a_max"), "a_max = 0 refused: %s",
+    CHECK(st == HD_EINPUT && contains(err.msg, "motion.a_max"), "a_max = 0 refused: %s",
           err.msg);
     st = hd_profile_init(&p, 823, 13.66, 0.75, -1, &err);
-    CHECK(t, st == HD_EINPUT && contains(err.msg, "motion.j_max"), "j_max < 0 refused: %s",
+    CHECK(st == HD_EINPUT && contains(err.msg, "motion.j_max"), "j_max < 0 refused: %s",
           err.msg);
     st = hd_profile_init(&p, 823, NAN, 0.75, 0, &err);
-    CHECK(t, st == HD_EINPUT && contains(err.msg, "motion.v_max"), "v_max = NaN refused: %s",
+    CHECK(st == HD_EINPUT && contains(err.msg, "motion.v_max"), "v_max = NaN refused: %s",
           err.msg);
 }
 
@@ -313,10 +287,10 @@ static void perturb(hd_scenario *sc, int tiny)
     }
 }
 
-static void round_trip(tally *t, const hd_scenario *src, const char *label)
+static void round_trip(const hd_scenario *src, const char *label)
 {
     char *json = hd_scenario_to_json(src);
-    CHECK(t, json != NULL, "%s: to_json returns text", label);
+    CHECK(json != NULL, "%s: to_json returns text", label);
     if (!json)
         return;
     hd_scenario dst;
@@ -326,37 +300,37 @@ static void round_trip(tally *t, const hd_scenario *src, const char *label)
     hd_error err = {0};
     hd_status st = hd_scenario_load_string(&dst, json, "round-trip", &err);
     const hd_scenario_key *diff = first_difference(src, &dst);
-    CHECK(t, st == HD_OK && diff == NULL, "%s: JSON round trip reproduces every field%s%s%s",
+    CHECK(st == HD_OK && diff == NULL, "%s: JSON round trip reproduces every field%s%s%s",
           label, st ? err.msg : "", diff ? " differs: " : "", diff ? diff->name : "");
     free(json);
 }
 
-static void test_round_trip(tally *t)
+static void test_round_trip(void)
 {
     hd_scenario sc, other;
     hd_scenario_default(&sc);
     char *json = hd_scenario_to_json(&sc);
-    CHECK(t, json && contains(json, "\"rho\": 9.56,") && contains(json, "\"E\": 102000000000,") &&
+    CHECK(json && contains(json, "\"rho\": 9.56,") && contains(json, "\"E\": 102000000000,") &&
                  contains(json, "\"h\": 0.002,") && contains(json, "\"variant\": \"tensioned\"") &&
                  contains(json, "\"reuse_jacobian\": true"),
           "defaults print short and readable");
     if (json)
         printf("%s", json);
     free(json);
-    round_trip(t, &sc, "defaults");
+    round_trip(&sc, "defaults");
     perturb(&other, 0);
     size_t n, same = 0;
     const hd_scenario_key *k = hd_scenario_keys(&n);
     for (size_t i = 0; i < n; i++)
         same += hd_scenario_key_get(&sc, &k[i]) == hd_scenario_key_get(&other, &k[i]);
-    CHECK(t, same == 0, "the perturbed scenario differs from the defaults in every key (%zu same)",
+    CHECK(same == 0, "the perturbed scenario differs from the defaults in every key (%zu same)",
           same);
-    round_trip(t, &other, "every key changed");
+    round_trip(&other, "every key changed");
     perturb(&other, 1);
-    round_trip(t, &other, "neighbouring doubles");
+    round_trip(&other, "neighbouring doubles");
     other.c_p = 5e-324;
     other.j_max = 1e300;
-    round_trip(t, &other, "denormal and huge values");
+    round_trip(&other, "denormal and huge values");
 
     /* through a real file */
     char path[] = "/tmp/test_scenario_XXXXXX";
@@ -370,17 +344,17 @@ static void test_round_trip(tally *t)
         hd_scenario_default(&loaded);
         hd_error err = {0};
         hd_status st = hd_scenario_load_file(&loaded, path, &err);
-        CHECK(t, st == HD_OK && first_difference(&loaded, &other) == NULL,
+        CHECK(st == HD_OK && first_difference(&loaded, &other) == NULL,
               "load_file reads back what to_json wrote %s", st ? err.msg : "");
     } else {
-        CHECK(t, 0, "could not write a temporary file");
+        CHECK(0, "could not write a temporary file");
     }
     if (fd >= 0)
         unlink(path);
     free(json);
 }
 
-static void test_partial_and_set(tally *t)
+static void test_partial_and_set(void)
 {
     hd_scenario sc;
     hd_scenario_default(&sc);
@@ -389,7 +363,7 @@ static void test_partial_and_set(tally *t)
                        " \"system\": {\"variant\": \"traditional\"}, \"numerics\": {\"N_u\": 12,"
                        " \"reuse_jacobian\": false}}";
     hd_status st = hd_scenario_load_string(&sc, json, "partial.json", &err);
-    CHECK(t, st == HD_OK && sc.c_p == 5e4 && sc.variant == HD_VARIANT_TRADITIONAL &&
+    CHECK(st == HD_OK && sc.c_p == 5e4 && sc.variant == HD_VARIANT_TRADITIONAL &&
                  sc.N_u == 12 && sc.reuse_jacobian == 0 && sc.F_T == 7e4 && sc.m_p == 4000,
           "a partial file changes only its keys; description ignored %s", st ? err.msg : "");
 
@@ -399,12 +373,12 @@ static void test_partial_and_set(tally *t)
     ok &= hd_scenario_set(&sc, "numerics.reuse_jacobian=0", &err) == HD_OK;
     ok &= hd_scenario_set(&sc, "numerics.N_y=16", &err) == HD_OK;
     ok &= hd_scenario_set(&sc, "motion.j_max=.5", &err) == HD_OK;
-    CHECK(t, ok && sc.c_p == 2e5 && sc.variant == HD_VARIANT_TRADITIONAL &&
+    CHECK(ok && sc.c_p == 2e5 && sc.variant == HD_VARIANT_TRADITIONAL &&
                  sc.reuse_jacobian == 0 && sc.N_y == 16 && sc.j_max == 0.5,
           "--set accepts numbers, bare words, 0/1 for bools, .5 %s", ok ? "" : err.msg);
     ok = hd_scenario_set(&sc, "numerics.reuse_jacobian=true", &err) == HD_OK;
     ok &= hd_scenario_set(&sc, "system.variant=\"tensioned\"", &err) == HD_OK;
-    CHECK(t, ok && sc.reuse_jacobian == 1 && sc.variant == HD_VARIANT_TENSIONED,
+    CHECK(ok && sc.reuse_jacobian == 1 && sc.variant == HD_VARIANT_TENSIONED,
           "--set accepts true and a quoted word %s", ok ? "" : err.msg);
 }
 
@@ -412,7 +386,7 @@ typedef enum { BY_LOAD, BY_VALIDATE, BY_SET } how;
 
 /* The input must be refused with HD_EINPUT and a message holding `must` (and `also`); a
  * refused load or --set must leave the scenario unchanged. */
-static void expect_bad(tally *t, const char *what, how mode, const char *input, const char *must,
+static void expect_bad(const char *what, how mode, const char *input, const char *must,
                        const char *also)
 {
     hd_scenario sc, before;
@@ -425,80 +399,80 @@ static void expect_bad(tally *t, const char *what, how mode, const char *input, 
     } else {
         st = hd_scenario_load_string(&sc, input, "test.json", &err);
         if (mode == BY_VALIDATE) {
-            CHECK(t, st == HD_OK, "%s: the file itself loads %s", what, st ? err.msg : "");
+            CHECK(st == HD_OK, "%s: the file itself loads %s", what, st ? err.msg : "");
             st = hd_scenario_validate(&sc, &err);
         }
     }
     int unchanged = mode == BY_VALIDATE || first_difference(&sc, &before) == NULL;
-    CHECK(t, st == HD_EINPUT && contains(err.msg, must) && contains(err.msg, also) && unchanged,
+    CHECK(st == HD_EINPUT && contains(err.msg, must) && contains(err.msg, also) && unchanged,
           "%s rejected:\n       %s", what, st == HD_OK ? "(accepted!)" : err.msg);
 }
 
-static void test_bad_input(tally *t)
+static void test_bad_input(void)
 {
-    expect_bad(t, "unknown key", BY_LOAD, "{\"pulley\": {\"mass\": 4000}}", "\"pulley.mass\"",
+    expect_bad("unknown key", BY_LOAD, "{\"pulley\": {\"mass\": 4000}}", "\"pulley.mass\"",
                "(known keys in \"pulley\": m_p, r_p, J_p, F_T, c_p)");
-    expect_bad(t, "unknown group", BY_LOAD, "{\"pully\": {\"m_p\": 4000}}", "\"pully\"",
+    expect_bad("unknown group", BY_LOAD, "{\"pully\": {\"m_p\": 4000}}", "\"pully\"",
                "did you mean \"pulley\"");
-    expect_bad(t, "key in the wrong group", BY_LOAD, "{\"rope\": {\"m_p\": 4000}}", "rope.m_p",
+    expect_bad("key in the wrong group", BY_LOAD, "{\"rope\": {\"m_p\": 4000}}", "rope.m_p",
                "\"pulley\"");
-    expect_bad(t, "wrong type", BY_LOAD, "{\"rope\": {\"E\": \"1e11\"}}", "\"rope.E\"",
+    expect_bad("wrong type", BY_LOAD, "{\"rope\": {\"E\": \"1e11\"}}", "\"rope.E\"",
                "expected a number > 0, got a string");
-    expect_bad(t, "non-integral int", BY_LOAD, "{\"numerics\": {\"N_u\": 8.5}}",
+    expect_bad("non-integral int", BY_LOAD, "{\"numerics\": {\"N_u\": 8.5}}",
                "\"numerics.N_u\"", "expected an integer in 1..64, got 8.5");
-    expect_bad(t, "negative mass", BY_LOAD,
+    expect_bad("negative mass", BY_LOAD,
                "{\"description\": \"x\", \"rope\": {\"rho\": 10}, \"pulley\": {\"m_p\": -5}}",
                "test.json: key \"pulley.m_p\": expected a number > 0, got -5", NULL);
-    expect_bad(t, "zero diameter", BY_LOAD, "{\"rope\": {\"d\": 0}}", "\"rope.d\"", "got 0");
-    expect_bad(t, "l1_final >= l1_initial", BY_VALIDATE,
+    expect_bad("zero diameter", BY_LOAD, "{\"rope\": {\"d\": 0}}", "\"rope.d\"", "got 0");
+    expect_bad("l1_final >= l1_initial", BY_VALIDATE,
                "{\"geometry\": {\"l1_initial\": 400, \"l1_final\": 400}}", "geometry.l1_final",
                "geometry.l1_initial");
-    expect_bad(t, "profile cannot reach v_max", BY_VALIDATE,
+    expect_bad("profile cannot reach v_max", BY_VALIDATE,
                "{\"geometry\": {\"l1_initial\": 130, \"l1_final\": 30}}", "motion.v_max",
                "needs at least 248.8 m");
-    expect_bad(t, "rho_inf > 1", BY_LOAD, "{\"numerics\": {\"rho_inf\": 1.5}}",
+    expect_bad("rho_inf > 1", BY_LOAD, "{\"numerics\": {\"rho_inf\": 1.5}}",
                "\"numerics.rho_inf\"", "in [0, 1]");
-    expect_bad(t, "h <= 0", BY_LOAD, "{\"numerics\": {\"h\": 0}}", "\"numerics.h\"",
+    expect_bad("h <= 0", BY_LOAD, "{\"numerics\": {\"h\": 0}}", "\"numerics.h\"",
                "in (0, 0.05]");
-    expect_bad(t, "h > 0.05", BY_LOAD, "{\"numerics\": {\"h\": 0.1}}", "\"numerics.h\"", NULL);
-    expect_bad(t, "output.rate > 1/h", BY_VALIDATE, "{\"output\": {\"rate\": 1000}}",
+    expect_bad("h > 0.05", BY_LOAD, "{\"numerics\": {\"h\": 0.1}}", "\"numerics.h\"", NULL);
+    expect_bad("output.rate > 1/h", BY_VALIDATE, "{\"output\": {\"rate\": 1000}}",
                "\"output.rate\"", "numerics.h");
-    expect_bad(t, "field_rate > rate", BY_VALIDATE, "{\"output\": {\"field_rate\": 200}}",
+    expect_bad("field_rate > rate", BY_VALIDATE, "{\"output\": {\"field_rate\": 200}}",
                "\"output.field_rate\"", "output.rate");
-    expect_bad(t, "bad variant word", BY_LOAD, "{\"system\": {\"variant\": \"tensionned\"}}",
+    expect_bad("bad variant word", BY_LOAD, "{\"system\": {\"variant\": \"tensionned\"}}",
                "\"system.variant\"", "\"tensioned\" or \"traditional\"");
-    expect_bad(t, "bool given as 1", BY_LOAD, "{\"numerics\": {\"reuse_jacobian\": 1}}",
+    expect_bad("bool given as 1", BY_LOAD, "{\"numerics\": {\"reuse_jacobian\": 1}}",
                "\"numerics.reuse_jacobian\"", "true or false");
-    expect_bad(t, "runout of 0.1 m", BY_LOAD, "{\"drum\": {\"runout_u\": 0.1}}",
+    expect_bad("runout of 0.1 m", BY_LOAD, "{\"drum\": {\"runout_u\": 0.1}}",
                "\"drum.runout_u\"", "[0, 0.1)");
-    expect_bad(t, "too many modes", BY_LOAD, "{\"numerics\": {\"N_y\": 65}}", "\"numerics.N_y\"",
+    expect_bad("too many modes", BY_LOAD, "{\"numerics\": {\"N_y\": 65}}", "\"numerics.N_y\"",
                NULL);
-    expect_bad(t, "infinite number", BY_LOAD, "{\"rope\": {\"E\": 1e999}}", "\"rope.E\"", "inf");
-    expect_bad(t, "key given twice", BY_LOAD, "{\"pulley\": {\"m_p\": 1, \"m_p\": 2}}",
+    expect_bad("infinite number", BY_LOAD, "{\"rope\": {\"E\": 1e999}}", "\"rope.E\"", "inf");
+    expect_bad("key given twice", BY_LOAD, "{\"pulley\": {\"m_p\": 1, \"m_p\": 2}}",
                "\"pulley.m_p\"", "twice");
-    expect_bad(t, "group not an object", BY_LOAD, "{\"rope\": 5}", "\"rope\"", "object");
-    expect_bad(t, "top level not an object", BY_LOAD, "[1, 2]", "test.json", "an array");
-    expect_bad(t, "description not a string", BY_LOAD, "{\"description\": 3}", "description",
+    expect_bad("group not an object", BY_LOAD, "{\"rope\": 5}", "\"rope\"", "object");
+    expect_bad("top level not an object", BY_LOAD, "[1, 2]", "test.json", "an array");
+    expect_bad("description not a string", BY_LOAD, "{\"description\": 3}", "description",
                NULL);
-    expect_bad(t, "malformed JSON", BY_LOAD, "{\n  \"pulley\": {\n    \"m_p\": ,\n  }\n}",
+    expect_bad("malformed JSON", BY_LOAD, "{\n  \"pulley\": {\n    \"m_p\": ,\n  }\n}",
                "line 3, column 12", "test.json");
-    expect_bad(t, "unterminated JSON", BY_LOAD, "{\"pulley\": {\"m_p\": 4000}", "end of input",
+    expect_bad("unterminated JSON", BY_LOAD, "{\"pulley\": {\"m_p\": 4000}", "end of input",
                NULL);
-    expect_bad(t, "empty input", BY_LOAD, "  \n", "empty", NULL);
-    expect_bad(t, "a wrong key after a good one (nothing applied)", BY_LOAD,
+    expect_bad("empty input", BY_LOAD, "  \n", "empty", NULL);
+    expect_bad("a wrong key after a good one (nothing applied)", BY_LOAD,
                "{\"pulley\": {\"c_p\": 100, \"F_T\": -1}}", "\"pulley.F_T\"", NULL);
-    expect_bad(t, "--set without '='", BY_SET, "pulley.m_p", "pulley.m_p", "group.name=value");
-    expect_bad(t, "--set unknown key", BY_SET, "pulley.mass=3", "\"pulley.mass\"", "--set");
-    expect_bad(t, "--set unknown group", BY_SET, "pully.m_p=3", "\"pully\"", "pulley");
-    expect_bad(t, "--set non-number", BY_SET, "pulley.m_p=heavy", "--set: key \"pulley.m_p\"",
+    expect_bad("--set without '='", BY_SET, "pulley.m_p", "pulley.m_p", "group.name=value");
+    expect_bad("--set unknown key", BY_SET, "pulley.mass=3", "\"pulley.mass\"", "--set");
+    expect_bad("--set unknown group", BY_SET, "pully.m_p=3", "\"pully\"", "pulley");
+    expect_bad("--set non-number", BY_SET, "pulley.m_p=heavy", "--set: key \"pulley.m_p\"",
                "got a string (\"heavy\")");
-    expect_bad(t, "--set nan", BY_SET, "pulley.m_p=nan", "\"pulley.m_p\"", NULL);
-    expect_bad(t, "--set without a group", BY_SET, "m_p=3", "\"m_p\"", "pulley.m_p");
-    expect_bad(t, "--set out of range", BY_SET, "numerics.rho_inf=2", "\"numerics.rho_inf\"",
+    expect_bad("--set nan", BY_SET, "pulley.m_p=nan", "\"pulley.m_p\"", NULL);
+    expect_bad("--set without a group", BY_SET, "m_p=3", "\"m_p\"", "pulley.m_p");
+    expect_bad("--set out of range", BY_SET, "numerics.rho_inf=2", "\"numerics.rho_inf\"",
                "got 2");
-    expect_bad(t, "--set bad bool", BY_SET, "numerics.reuse_jacobian=yes",
+    expect_bad("--set bad bool", BY_SET, "numerics.reuse_jacobian=yes",
                "\"numerics.reuse_jacobian\"", NULL);
-    expect_bad(t, "--set empty value", BY_SET, "pulley.m_p=", "\"pulley.m_p\"", NULL);
+    expect_bad("--set empty value", BY_SET, "pulley.m_p=", "\"pulley.m_p\"", NULL);
 
     /* fields set directly in the struct are caught by validate */
     hd_scenario sc;
@@ -506,40 +480,38 @@ static void test_bad_input(tally *t)
     sc.N_u = 0;
     hd_error err = {0};
     hd_status st = hd_scenario_validate(&sc, &err);
-    CHECK(t, st == HD_EINPUT && strcmp(err.msg, "key \"numerics.N_u\": expected an integer in "
+    CHECK(st == HD_EINPUT && strcmp(err.msg, "key \"numerics.N_u\": expected an integer in "
                                                 "1..64, got 0") == 0,
           "validate checks ranges of fields set in code: %s", err.msg);
     hd_scenario_default(&sc);
     sc.g = NAN;
     st = hd_scenario_validate(&sc, &err);
-    CHECK(t, st == HD_EINPUT && contains(err.msg, "environment.g"), "validate refuses NaN: %s",
+    CHECK(st == HD_EINPUT && contains(err.msg, "environment.g"), "validate refuses NaN: %s",
           err.msg);
     hd_scenario_default(&sc);
     sc.variant = (hd_variant)7;
     st = hd_scenario_validate(&sc, &err);
-    CHECK(t, st == HD_EINPUT && contains(err.msg, "system.variant"),
+    CHECK(st == HD_EINPUT && contains(err.msg, "system.variant"),
           "validate refuses an unknown variant: %s", err.msg);
 
     st = hd_scenario_load_file(&sc, "/nonexistent/dir/scenario.json", &err);
-    CHECK(t, st == HD_EINPUT && contains(err.msg, "/nonexistent/dir/scenario.json") &&
+    CHECK(st == HD_EINPUT && contains(err.msg, "/nonexistent/dir/scenario.json") &&
                  contains(err.msg, "No such file"),
           "unreadable file: %s", err.msg);
     st = hd_scenario_load_file(&sc, "/tmp", &err);
-    CHECK(t, st == HD_EINPUT && contains(err.msg, "/tmp"), "a directory: %s", err.msg);
+    CHECK(st == HD_EINPUT && contains(err.msg, "/tmp"), "a directory: %s", err.msg);
 }
 
 int main(void)
 {
-    tally t = {0, 0};
-    test_defaults(&t);
-    test_derived(&t);
-    test_key_table(&t);
-    test_profile_trapezoid(&t);
-    test_profile_scurve(&t);
-    test_profile_errors(&t);
-    test_round_trip(&t);
-    test_partial_and_set(&t);
-    test_bad_input(&t);
-    printf("%d passed, %d failed\n", t.passed, t.failed);
-    return t.failed != 0;
+    test_defaults();
+    test_derived();
+    test_key_table();
+    test_profile_trapezoid();
+    test_profile_scurve();
+    test_profile_errors();
+    test_round_trip();
+    test_partial_and_set();
+    test_bad_input();
+    return tu_finish();
 }

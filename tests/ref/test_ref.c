@@ -18,6 +18,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "../test_util.h"
+
 #define PI 3.14159265358979323846
 #define RHO 38.24 /* 4 x 9.56 kg/m */
 #define G 9.81
@@ -25,25 +27,6 @@
 #define MP 4000.0
 #define RP 2.25
 
-typedef struct {
-    int passed, failed;
-} tally;
-
-static void check(tally *t, int ok, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    printf("%s: ", ok ? "PASS" : "FAIL");
-    vprintf(fmt, ap);
-    printf("\n");
-    va_end(ap);
-    if (ok)
-        t->passed++;
-    else
-        t->failed++;
-}
-
-#define CHECK(t, cond, ...) check((t), (cond), __VA_ARGS__)
 
 static double rel(double a, double b)
 {
@@ -241,7 +224,7 @@ static int string_fe_frequencies(double l, double T_tip, double m, double k,
 /* Checks.                                                                  */
 /* ------------------------------------------------------------------------ */
 
-static void test_tipmass(tally *t)
+static void test_tipmass(void)
 {
     static const double ratio[5] = {0.1, 0.5, 1.0, 2.0, 10.0};
     static const double b1[5] = {0.311053, 0.653271, 0.860334, 1.076874,
@@ -251,7 +234,7 @@ static void test_tipmass(tally *t)
     for (int i = 0; i < 5; i++) {
         double b[2];
         int rc = hd_ref_tipmass_roots(ratio[i], 2, b);
-        CHECK(t, rc == 0 && fabs(b[0] - b1[i]) < 1e-6 && fabs(b[1] - b2[i]) < 1e-6,
+        CHECK(rc == 0 && fabs(b[0] - b1[i]) < 1e-6 && fabs(b[1] - b2[i]) < 1e-6,
               "tipmass ratio %g: beta1 %.9f (%.6f), beta2 %.9f (%.6f)",
               ratio[i], b[0], b1[i], b[1], b2[i]);
     }
@@ -260,13 +243,13 @@ static void test_tipmass(tally *t)
     for (int k = 0; ok && k < 40; k++)
         ok = b[k] > k * PI && b[k] < k * PI + PI / 2
              && fabs(b[k] * tan(b[k]) - 3.7) < 1e-9 * (1.0 + b[k] * b[k]);
-    CHECK(t, ok, "tipmass: 40 roots in their brackets with small residual");
-    CHECK(t, hd_ref_tipmass_roots(-1.0, 2, b) != 0
+    CHECK(ok, "tipmass: 40 roots in their brackets with small residual");
+    CHECK(hd_ref_tipmass_roots(-1.0, 2, b) != 0
                  && hd_ref_tipmass_roots(1.0, 0, b) != 0,
           "tipmass: invalid input rejected");
 }
 
-static void test_loop_values(tally *t)
+static void test_loop_values(void)
 {
     static const double model[3] = {0.54119, 1.18519, 2.70194};
     static const double proto[3] = {0.5411886, 1.1851895, 2.7019365};
@@ -274,31 +257,31 @@ static void test_loop_values(tally *t)
     double f[3];
     int rc = hd_ref_loop_frequencies(&p, 3, f);
     for (int i = 0; i < 3; i++) {
-        CHECK(t, rc == 0 && rel(f[i], model[i]) < 5e-6,
+        CHECK(rc == 0 && rel(f[i], model[i]) < 5e-6,
               "tensioned start f%d = %.10f Hz (MODEL.md %.5f)", i + 1, f[i],
               model[i]);
-        CHECK(t, rc == 0 && fabs(f[i] - proto[i]) < 0.6e-7,
+        CHECK(rc == 0 && fabs(f[i] - proto[i]) < 0.6e-7,
               "tensioned start f%d matches prototype %.7f", i + 1, proto[i]);
     }
     static const double trad[2] = {0.54669, 2.57519};
     hd_ref_loop q = loop_at(853.0, 0);
     rc = hd_ref_loop_frequencies(&q, 2, f);
     for (int i = 0; i < 2; i++)
-        CHECK(t, rc == 0 && rel(f[i], trad[i]) < 5e-6,
+        CHECK(rc == 0 && rel(f[i], trad[i]) < 5e-6,
               "traditional start f%d = %.10f Hz (MODEL.md %.5f)", i + 1, f[i],
               trad[i]);
 }
 
 /* The traditional loop is two decoupled rods with tip masses: the
  * dynamic-stiffness route and the beta tan beta route must agree. */
-static void test_loop_vs_tipmass(tally *t)
+static void test_loop_vs_tipmass(void)
 {
     hd_ref_loop q = loop_at(853.0, 0);
     double f[2], a[1], b[1];
     int rc = hd_ref_loop_frequencies(&q, 2, f);
     rc |= hd_ref_rod_tipmass_frequencies(853.0, RHO, q.EA, MC + RHO * 30.0, 1, a);
     rc |= hd_ref_rod_tipmass_frequencies(30.0, RHO, q.EA, MC + RHO * 853.0, 1, b);
-    CHECK(t, rc == 0 && rel(f[0], a[0]) < 1e-12 && rel(f[1], b[0]) < 1e-12,
+    CHECK(rc == 0 && rel(f[0], a[0]) < 1e-12 && rel(f[1], b[0]) < 1e-12,
           "traditional: dynamic stiffness == tip-mass roots (%.3g, %.3g)",
           rel(f[0], a[0]), rel(f[1], b[0]));
 }
@@ -335,12 +318,12 @@ static int root_verified(const hd_ref_loop *p, const double *f, int n, int k)
     return s < 1e-9 && a * b < 0.0;
 }
 
-static void test_loop_config(tally *t, const char *name, hd_ref_loop p,
+static void test_loop_config(const char *name, hd_ref_loop p,
                              int nf)
 {
     double f[12], fe[12];
     int rc = hd_ref_loop_frequencies(&p, nf, f);
-    CHECK(t, rc == 0, "%s: %d frequencies found", name, nf);
+    CHECK(rc == 0, "%s: %d frequencies found", name, nf);
     if (rc != 0)
         return;
     int cons = 1, ver = 1;
@@ -348,8 +331,8 @@ static void test_loop_config(tally *t, const char *name, hd_ref_loop p,
         cons &= count_consistent(&p, nf, f, k);
         ver &= root_verified(&p, f, nf, k);
     }
-    CHECK(t, cons, "%s: Wittrick-Williams count k-1 below, k above", name);
-    CHECK(t, ver, "%s: D singular and pole-free det changes sign at roots",
+    CHECK(cons, "%s: Wittrick-Williams count k-1 below, k above", name);
+    CHECK(ver, "%s: D singular and pole-free det changes sign at roots",
           name);
     printf("      %s:", name);
     for (int k = 0; k < nf; k++)
@@ -361,14 +344,14 @@ static void test_loop_config(tally *t, const char *name, hd_ref_loop p,
     double worst = 0.0;
     for (int k = 0; rc == 0 && k < nf; k++)
         worst = fmax(worst, rel(fe[k], f[k]));
-    CHECK(t, rc == 0 && worst < 1e-6,
+    CHECK(rc == 0 && worst < 1e-6,
           "%s: lumped-mass FE (h = 0.1 m) agrees, worst rel %.2e", name, worst);
 }
 
 /* Regression: evaluated exactly at a rod pole j pi c / L the count must
  * not jump (a floor(kL/pi) inconsistent with the sign of sin(kL) there
  * once produced a spurious double root at c / (2 * 443 m)). */
-static void test_loop_exact_poles(tally *t)
+static void test_loop_exact_poles(void)
 {
     hd_ref_loop p = loop_at(440.0, 1);
     int ok = 1;
@@ -379,24 +362,24 @@ static void test_loop_exact_poles(tally *t)
             ok &= c == hd_ref_loop_count(&p, fp * (1 - 1e-9))
                   || c == hd_ref_loop_count(&p, fp * (1 + 1e-9));
         }
-    CHECK(t, ok, "loop: count at exact rod poles equals a neighbour's");
+    CHECK(ok, "loop: count at exact rod poles equals a neighbour's");
 }
 
-static void test_loop(tally *t)
+static void test_loop(void)
 {
-    test_loop_values(t);
-    test_loop_vs_tipmass(t);
-    test_loop_config(t, "tensioned l1=853", loop_at(853.0, 1), 8);
-    test_loop_config(t, "tensioned l1=441.5", loop_at(441.5, 1), 8);
-    test_loop_config(t, "tensioned l1=440", loop_at(440.0, 1), 8);
-    test_loop_config(t, "tensioned l1=30", loop_at(30.0, 1), 6);
-    test_loop_config(t, "traditional l1=853", loop_at(853.0, 0), 6);
-    test_loop_config(t, "traditional l1=441.5", loop_at(441.5, 0), 6);
-    test_loop_exact_poles(t);
+    test_loop_values();
+    test_loop_vs_tipmass();
+    test_loop_config("tensioned l1=853", loop_at(853.0, 1), 8);
+    test_loop_config("tensioned l1=441.5", loop_at(441.5, 1), 8);
+    test_loop_config("tensioned l1=440", loop_at(440.0, 1), 8);
+    test_loop_config("tensioned l1=30", loop_at(30.0, 1), 6);
+    test_loop_config("traditional l1=853", loop_at(853.0, 0), 6);
+    test_loop_config("traditional l1=441.5", loop_at(441.5, 0), 6);
+    test_loop_exact_poles();
     hd_ref_loop bad = loop_at(853.0, 1);
     bad.l[1] = 0.0;
     double f[1];
-    CHECK(t, hd_ref_loop_frequencies(&bad, 1, f) != 0
+    CHECK(hd_ref_loop_frequencies(&bad, 1, f) != 0
                  && hd_ref_loop_count(&bad, 1.0) == -1,
           "loop: invalid input rejected");
 }
@@ -409,11 +392,11 @@ static double bessel_det(double l, double T_tip, double f)
     return j0(a) * y0(b) - j0(b) * y0(a);
 }
 
-static void test_string_fixed(tally *t, double l, double m_tip)
+static void test_string_fixed(double l, double m_tip)
 {
     double f[3], fe[3];
     int rc = hd_ref_hanging_string_fixed_fixed(l, RHO, m_tip, G, 3, f);
-    CHECK(t, rc == 0, "string l=%g m=%g: solved", l, m_tip);
+    CHECK(rc == 0, "string l=%g m=%g: solved", l, m_tip);
     if (rc != 0)
         return;
     int ok = 1;
@@ -425,31 +408,31 @@ static void test_string_fixed(tally *t, double l, double m_tip)
         ok &= hd_ref_hanging_string_count(l, RHO, m_tip * G, G, 0, INFINITY,
                                           f[k] * (1 + 1e-9)) == k + 1;
     }
-    CHECK(t, ok, "string l=%g m=%g: Bessel det changes sign, counts k-1/k",
+    CHECK(ok, "string l=%g m=%g: Bessel det changes sign, counts k-1/k",
           l, m_tip);
     rc = string_fe_frequencies(l, m_tip * G, 0.0, INFINITY, 2000, 3, fe);
     double worst = 0.0;
     for (int k = 0; rc == 0 && k < 3; k++)
         worst = fmax(worst, rel(fe[k], f[k]));
-    CHECK(t, rc == 0 && worst < 1e-4,
+    CHECK(rc == 0 && worst < 1e-4,
           "string l=%g m=%g: FD (2000 points) agrees, worst rel %.2e "
           "(f = %.8f %.8f %.8f Hz)", l, m_tip, worst, f[0], f[1], f[2]);
 }
 
 /* T_tip >> rho g l: uniform string, f_n = n c / (2 l), c^2 = T_mean / rho;
  * the linear tension variation shifts f only at second order. */
-static void test_string_const_limit(tally *t)
+static void test_string_const_limit(void)
 {
     double l = 853.0, T = 1e3 * RHO * G * l, f[4];
     int rc = hd_ref_hanging_string_fixed_fixed_T(l, RHO, T, G, 4, f);
     double c = sqrt((T + 0.5 * RHO * G * l) / RHO), worst = 0.0;
     for (int k = 0; rc == 0 && k < 4; k++)
         worst = fmax(worst, rel(f[k], (k + 1) * c / (2.0 * l)));
-    CHECK(t, rc == 0 && worst < 1e-6,
+    CHECK(rc == 0 && worst < 1e-6,
           "string constant-tension limit: worst rel %.2e", worst);
 }
 
-static void test_string_spring(tally *t)
+static void test_string_spring(void)
 {
     double l = 853.0, T = MC * G, ff[5], fs[5], fe[5];
     int rc = hd_ref_hanging_string_fixed_fixed_T(l, RHO, T, G, 5, ff);
@@ -465,7 +448,7 @@ static void test_string_spring(tally *t)
         printf("      spring k = %.0e: worst rel to fixed-fixed %.2e\n", k,
                worst);
     }
-    CHECK(t, mono && prev < 1e-6, "spring -> fixed-fixed as k grows (%.2e)",
+    CHECK(mono && prev < 1e-6, "spring -> fixed-fixed as k grows (%.2e)",
           prev);
     rc = hd_ref_hanging_string_spring(l, RHO, T, G, MC, 2.1e5, 5, fs);
     rc |= string_fe_frequencies(l, T, MC, 2.1e5, 2000, 5, fe);
@@ -478,31 +461,29 @@ static void test_string_spring(tally *t)
         cons &= hd_ref_hanging_string_count(l, RHO, T, G, MC, 2.1e5,
                                             fs[i] * (1 + 1e-9)) == i + 1;
     }
-    CHECK(t, rc == 0 && worst < 1e-4,
+    CHECK(rc == 0 && worst < 1e-4,
           "spring m=61 t k=2.1e5: FD agrees, worst rel %.2e "
           "(f = %.6f %.6f %.6f %.6f %.6f Hz)", worst, fs[0], fs[1], fs[2],
           fs[3], fs[4]);
-    CHECK(t, cons, "spring: Wittrick-Williams counts k-1 below, k above");
-    CHECK(t, hd_ref_hanging_string_fixed_fixed_T(l, RHO, 0.0, G, 1, fs) != 0
+    CHECK(cons, "spring: Wittrick-Williams counts k-1 below, k above");
+    CHECK(hd_ref_hanging_string_fixed_fixed_T(l, RHO, 0.0, G, 1, fs) != 0
                  && hd_ref_hanging_string_spring(l, RHO, T, G, -1, 1, 1, fs) != 0,
           "string: invalid input rejected");
 }
 
-static void test_string(tally *t)
+static void test_string(void)
 {
-    test_string_fixed(t, 853.0, MC);         /* hoist at the start */
-    test_string_fixed(t, 853.0, RHO * 85.3); /* rho l / m = 10: rope-heavy */
-    test_string_fixed(t, 30.0, MC + RHO * 853.0);
-    test_string_const_limit(t);
-    test_string_spring(t);
+    test_string_fixed(853.0, MC);         /* hoist at the start */
+    test_string_fixed(853.0, RHO * 85.3); /* rho l / m = 10: rope-heavy */
+    test_string_fixed(30.0, MC + RHO * 853.0);
+    test_string_const_limit();
+    test_string_spring();
 }
 
 int main(void)
 {
-    tally t = {0, 0};
-    test_tipmass(&t);
-    test_loop(&t);
-    test_string(&t);
-    printf("%d passed, %d failed\n", t.passed, t.failed);
-    return t.failed ? 1 : 0;
+    test_tipmass();
+    test_loop();
+    test_string();
+    return tu_finish();
 }
