@@ -11,6 +11,7 @@
 #include "hd_analyze.h"
 #include "hd_hoist.h"
 #include "hd_modes.h"
+#include "hd_result.h"
 #include "hd_run.h"
 #include "test_util.h"
 
@@ -23,7 +24,8 @@ typedef struct {
 
 static double col(const hd_run_result *r, int k, const char *name)
 {
-    return r->series[(size_t)k * r->ch.n + hd_observe_find(&r->ch, name)];
+    hd_channel_view c;
+    return hd_result_channel(r, name, &c) ? NAN : hd_channel_at(&c, k);
 }
 
 static int run(hd_scenario sc, const hd_analysis_opts *o, trip *tr)
@@ -44,8 +46,8 @@ static int run(hd_scenario sc, const hd_analysis_opts *o, trip *tr)
     const char *names[3] = {"C1_U_dyn", "C2_U_dyn", "P_U_dyn"};
     double dt = 1.0 / sc.output_rate;
     for (int k = 0; k < 3; k++) {
-        int c = hd_observe_find(&r->ch, names[k]);
-        if (c >= 0) b[nb++] = (hd_body_channel){names[k], r->series + c, r->n_samples, r->ch.n, 0.0, dt};
+        hd_channel_view c;
+        if (!hd_result_channel(r, names[k], &c)) b[nb++] = (hd_body_channel){names[k], c.v, c.n, (int)c.stride, 0.0, dt};
     }
     /* motion phases from the nominal acceleration */
     tr->t_acc_end = tr->t_dec_start = NAN;
@@ -57,9 +59,10 @@ static int run(hd_scenario sc, const hd_analysis_opts *o, trip *tr)
         if (fabs(col(r, k, "v")) > vmax) vmax = fabs(col(r, k, "v"));
     }
     tr->f_exc = vmax / (2 * M_PI * sc.R_d);
-    int c1 = hd_observe_find(&r->ch, "C1_U_dyn");
+    hd_channel_view c1;
+    hd_result_channel(r, "C1_U_dyn", &c1);
     hd_status st = hd_analyze_fields(&v, nb, b, o, &tr->fa, &err);
-    if (st == HD_OK) st = hd_analyze_channel(r->series + c1, r->n_samples, r->ch.n, 0.0, dt, tr->f_exc, o, &tr->c1, &err);
+    if (st == HD_OK) st = hd_analyze_channel(c1.v, c1.n, (int)c1.stride, 0.0, dt, tr->f_exc, o, &tr->c1, &err);
     hd_hoist_free(&h);
     if (st != HD_OK) {
         printf("FAIL: analysis: %s\n", err.msg);

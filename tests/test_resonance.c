@@ -21,6 +21,7 @@
 #include "hd_hoist.h"
 #include "hd_modes.h"
 #include "hd_modes_track.h"
+#include "hd_result.h"
 #include "hd_run.h"
 #include "test_util.h"
 
@@ -105,13 +106,16 @@ static int forced_response(double vmax, double **t, double **d1, double **d2, do
         printf("FAIL: trip: %s\n", err.msg);
         return -1;
     }
-    int it = hd_observe_find(&ra.ch, "t"), i1 = hd_observe_find(&ra.ch, "C1_U_dyn"), i2 = hd_observe_find(&ra.ch, "C2_U_dyn");
+    hd_channel_view ta, a1, a2, b1, b2;
+    hd_result_channel(&ra, "t", &ta);
+    hd_result_channel(&ra, "C1_U_dyn", &a1), hd_result_channel(&ra, "C2_U_dyn", &a2);
+    hd_result_channel(&rb, "C1_U_dyn", &b1), hd_result_channel(&rb, "C2_U_dyn", &b2);
     *n = ra.n_samples;
     *t = malloc((size_t)*n * sizeof(double)), *d1 = malloc((size_t)*n * sizeof(double)), *d2 = malloc((size_t)*n * sizeof(double));
     *full1 = malloc((size_t)*n * sizeof(double));
     for (int k = 0; k < *n; k++) {
-        const double *a = ra.series + (size_t)k * ra.ch.n, *b = rb.series + (size_t)k * rb.ch.n;
-        (*t)[k] = a[it], (*d1)[k] = a[i1] - b[i1], (*d2)[k] = a[i2] - b[i2], (*full1)[k] = a[i1];
+        (*t)[k] = hd_channel_at(&ta, k), (*full1)[k] = hd_channel_at(&a1, k);
+        (*d1)[k] = hd_channel_at(&a1, k) - hd_channel_at(&b1, k), (*d2)[k] = hd_channel_at(&a2, k) - hd_channel_at(&b2, k);
     }
     printf("  V_max = %5.2f m/s: two trips in %.2f + %.2f s wall\n", vmax, ra.wall_s, rb.wall_s);
     hd_run_result_free(&ra), hd_run_result_free(&rb);
