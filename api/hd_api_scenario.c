@@ -100,19 +100,13 @@ int hoistdyn_scenario_key_count(void)
     return (int)n;
 }
 
-const char *hoistdyn_scenario_key_name(int i)
+int hoistdyn_scenario_key_name(int i, char *buf, size_t size)
 {
-    /* "group.name" of every key, built once: the table is static */
-    static char names[128][64];
-    static int built;
     size_t n;
     const hd_scenario_key *keys = hd_scenario_keys(&n);
-    if (i < 0 || (size_t)i >= n || i >= 128) return NULL;
-    if (!built) {
-        for (size_t k = 0; k < n && k < 128; k++) snprintf(names[k], sizeof names[k], "%s.%s", keys[k].group, keys[k].name);
-        built = 1;
-    }
-    return names[i];
+    if (i < 0 || (size_t)i >= n) return -1;
+    snprintf(buf, size, "%s.%s", keys[i].group, keys[i].name);
+    return 0;
 }
 
 hd_status hoistdyn_hoist_build(const hoistdyn_scenario *sc, hoistdyn_hoist **out, hd_error *err)

@@ -61,12 +61,15 @@ int main(void)
     hoistdyn_scenario *back = hoistdyn_scenario_new();
     REQUIRE(hoistdyn_scenario_load_json(back, json, &err), err);
     int same = 1;
+    char key[64];
     for (int i = 0; i < hoistdyn_scenario_key_count(); i++) {
-        double a, b;
-        hoistdyn_scenario_get_number(sc, hoistdyn_scenario_key_name(i), &a, &err);
-        hoistdyn_scenario_get_number(back, hoistdyn_scenario_key_name(i), &b, &err);
+        double a = NAN, b = NAN;
+        same &= hoistdyn_scenario_key_name(i, key, sizeof key) == 0;
+        hoistdyn_scenario_get_number(sc, key, &a, &err);
+        hoistdyn_scenario_get_number(back, key, &b, &err);
         same &= a == b;
     }
+    same &= hoistdyn_scenario_key_name(hoistdyn_scenario_key_count(), key, sizeof key) == -1;
     CHECK(same && hoistdyn_scenario_key_count() > 30, "to_json and back: all %d keys identical",
           hoistdyn_scenario_key_count());
     hoistdyn_free(json);

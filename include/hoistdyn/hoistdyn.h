@@ -60,10 +60,10 @@ HD_API hd_status hoistdyn_scenario_validate(const hoistdyn_scenario *sc, hd_erro
 /* Every key with its value as JSON (what load_json reads); free with hoistdyn_free. */
 HD_API char *hoistdyn_scenario_to_json(const hoistdyn_scenario *sc);
 
-/* The keys in documentation order: their number, and key i as "group.name" (NULL past the
- * end). */
+/* The keys in documentation order: their number, and key i as "group.name" into buf (of
+ * size bytes; 64 always suffice). 0, or -1 past the end. */
 HD_API int hoistdyn_scenario_key_count(void);
-HD_API const char *hoistdyn_scenario_key_name(int i);
+HD_API int hoistdyn_scenario_key_name(int i, char *buf, size_t size);
 
 /* Frees memory the library returned (hoistdyn_scenario_to_json). */
 HD_API void hoistdyn_free(void *p);
