@@ -4,6 +4,6 @@
 #ifndef HD_BACKEND_SHIM_H
 #define HD_BACKEND_SHIM_H
 
-#include "hoistdyn/hd_backend.h"
+#include "../include/hoistdyn/hd_backend.h" /* relative: works with only backends/ on the include path */
 
 #endif
