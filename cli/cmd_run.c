@@ -7,6 +7,9 @@
 #include <unistd.h>
 
 #include "cli_common.h"
+#include "numfmt.h"
+
+#define HD_MAX_ROW_VALUES 64
 #include "commands.h"
 #include "hd_registry.h"
 #include "hd_run.h"
@@ -43,10 +46,21 @@ static int write_csv(const char *dir, const char *name, int nrow, int ncol, cons
         }
         fputc(c + 1 < ncol ? ',' : '\n', af.f);
     }
+    /* one row at a time into a buffer, formatted without printf (numfmt.h) */
+    char line[32 * (HD_MAX_ROW_VALUES + 1)];
     for (int r = 0; r < nrow; r++) {
-        if (tcol) fprintf(af.f, "%.6f,", tcol[r]);
+        char *p = line;
+        if (tcol) p += numfmt_f6(p, tcol[r]), *p++ = ',';
         const double *row = data + (size_t)r * ncol;
-        for (int c = 0; c < ncol; c++) fprintf(af.f, "%.10g%c", row[c], c + 1 < ncol ? ',' : '\n');
+        for (int c = 0; c < ncol; c++) {
+            p += numfmt_g10(p, row[c]);
+            *p++ = c + 1 < ncol ? ',' : '\n';
+            if (p - line > (long)sizeof line - 64) {  /* long field rows: flush as we go */
+                fwrite(line, 1, (size_t)(p - line), af.f);
+                p = line;
+            }
+        }
+        fwrite(line, 1, (size_t)(p - line), af.f);
     }
     return atomic_commit(&af);
 }

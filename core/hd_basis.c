@@ -84,7 +84,7 @@ void hd_gauss_legendre01(int n, double *x, double *w)
     }
 }
 
-enum { PANELS = 64, PANEL_POINTS = 10 };
+enum { MIN_PANELS = 64, PANEL_POINTS = 10 };
 
 int hd_galerkin_build(hd_galerkin *g, const hd_basis *b)
 {
@@ -107,11 +107,12 @@ int hd_galerkin_build(hd_galerkin *g, const hd_basis *b)
     double *df = f + n, *ddf = df + n;
     double gx[PANEL_POINTS], gw[PANEL_POINTS];
     hd_gauss_legendre01(PANEL_POINTS, gx, gw);
-    /* Composite rule: trigonometric products up to N = 64 oscillate about 64 times on
-     * [0, 1]; one 10-point panel per oscillation integrates them to round-off. */
-    for (int p = 0; p < PANELS; p++) {
+    /* Composite rule: products of two functions of the family oscillate up to about n times
+     * on [0, 1]; one 10-point panel per oscillation integrates them to round-off. */
+    int panels = n > MIN_PANELS ? n : MIN_PANELS;
+    for (int p = 0; p < panels; p++) {
         for (int q = 0; q < PANEL_POINTS; q++) {
-            double xi = (p + gx[q]) / PANELS, w = gw[q] / PANELS, r = 1 - xi;
+            double xi = (p + gx[q]) / panels, w = gw[q] / panels, r = 1 - xi;
             hd_basis_eval(b, xi, f, df, ddf);
             for (int i = 0; i < n; i++) {
                 g->b[i] += w * f[i];

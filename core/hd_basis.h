@@ -22,7 +22,8 @@ typedef enum {
     HD_BASIS_PINNED_FREE = 2,
 } hd_basis_kind;
 
-#define HD_BASIS_MAX 70  /* functions in one family: N <= 64 plus the extra functions */
+#define HD_BASIS_N_MAX 160  /* trigonometric functions in one family */
+#define HD_BASIS_MAX (HD_BASIS_N_MAX + 3)  /* all functions of one family */
 
 typedef struct {
     hd_basis_kind kind;
@@ -54,7 +55,7 @@ typedef struct {
 int hd_galerkin_build(hd_galerkin *g, const hd_basis *b);
 void hd_galerkin_free(hd_galerkin *g);
 
-/* Gauss-Legendre nodes and weights on [0, 1] (n <= 256). */
+/* Gauss-Legendre nodes and weights on [0, 1] (n <= 512). */
 void hd_gauss_legendre01(int n, double *x, double *w);
 
 #endif

@@ -23,8 +23,8 @@ static void hoist_kinematics(const void *ctx, double t, hd_frame *fr)
         f->l = l[k];
         f->v = dir[k] * v;
         f->a = dir[k] * a;
-        f->T0 = hd_hoist_static_tension(h, k, te, 0.0);
-        f->T1 = hd_hoist_static_tension(h, k, te, 1.0) - f->T0;
+        f->T0 = hd_hoist_lateral_tension(h, k, te, 0.0);
+        f->T1 = hd_hoist_lateral_tension(h, k, te, 1.0) - f->T0;
     }
     double mass[HD_B_COUNT], load[HD_B_COUNT];
     static const double zero[HD_B_COUNT];
@@ -112,6 +112,50 @@ double hd_hoist_static_tension(const hd_hoist *h, int slot, double t, double xi)
     case HD_S4: return sc->m_c2 * sc->g + rg * (l[3] * (1 - xi) + l[2]) + h->T_p;
     case HD_S2: return h->T_p + rg * l[1] * xi;
     default: return h->T_p + rg * l[2] * xi;
+    }
+}
+
+double hd_hoist_lateral_tension(const hd_hoist *h, int slot, double t, double xi)
+{
+    double T = hd_hoist_static_tension(h, slot, t, xi);
+    /* the string equation on the unstretched coordinate has T / (1 + eps) where the paper
+     * writes T; T / (1 + eps) is not linear in xi, but its curvature is (T1)^2 / EA, a
+     * 1e-5 part of T here, so the frame's linear T0 + T1 xi through the end values is kept */
+    return h->sc.lateral_tension == HD_LATERAL_STRETCHED ? T / (1 + T / h->EA) : T;
+}
+
+/* Travel time of a lateral wave along section slot k at t: int_0^l dx sqrt(rho / T(x)) with
+ * T linear in x. */
+static double lateral_travel_time(const hd_hoist *h, int slot, double t, double l)
+{
+    double Ta = hd_hoist_lateral_tension(h, slot, t, 0.0), Tb = hd_hoist_lateral_tension(h, slot, t, 1.0);
+    if (!(Ta > 0 && Tb > 0)) return 0;  /* slack: no wave to resolve (reported elsewhere) */
+    double sr = sqrt(h->rho);
+    if (fabs(Tb - Ta) < 1e-12 * Ta) return l * sr / sqrt(Ta);
+    return l * sr * 2 * (sqrt(Tb) - sqrt(Ta)) / (Tb - Ta);
+}
+
+void hd_hoist_lateral_modes(hd_hoist *h)
+{
+    const hd_scenario *sc = &h->sc;
+    h->f_lateral = sc->lateral_harmonics * sc->v_max / (2 * M_PI * sc->R_d);
+    double tau[4] = {0, 0, 0, 0}, t_end = hd_hoist_end_time(h);
+    enum { SAMPLES = 400 };
+    for (int i = 0; i <= SAMPLES; i++) {
+        double t = t_end * i / SAMPLES, l[4];
+        hd_hoist_lengths(h, t, l);
+        for (int k = 0; k < 4; k++) {
+            double tt = lateral_travel_time(h, k, t, l[k]);
+            if (tt > tau[k]) tau[k] = tt;
+        }
+    }
+    for (int k = 0; k < 4; k++) {
+        int lifting = k == HD_S1 || k == HD_S4;
+        h->lateral_halfwaves[k] = lifting || h->tensioned ? 2 * h->f_lateral * tau[k] : 0;
+        int n = (int)ceil(sc->N_y_per_halfwave * h->lateral_halfwaves[k] - 1e-9);
+        if (n < 4) n = 4;
+        if (n > HD_BASIS_N_MAX) n = HD_BASIS_N_MAX;
+        h->N_y[k] = sc->N_y > 0 ? sc->N_y : n;
     }
 }
 
@@ -205,6 +249,7 @@ static hd_status build(hd_hoist *h, const hd_scenario *sc, int with_slope, const
     h->T_p = h->tensioned ? 0.5 * (sc->m_p * sc->g + sc->F_T) : 0.0;
     st = hd_profile_init(&h->prof, sc->l1_initial - sc->l1_final, sc->v_max, sc->a_max, sc->j_max, err);
     if (st != HD_OK) return st;
+    hd_hoist_lateral_modes(h);
     for (int k = 0; k < HD_C_COUNT; k++) h->con[k] = -1;
     for (int k = 0; k < HD_B_COUNT; k++) h->body[k] = -1;
     for (int k = 0; k < 4; k++) h->sec[k] = -1;
@@ -216,7 +261,7 @@ static hd_status build(hd_hoist *h, const hd_scenario *sc, int with_slope, const
         if (!lifting && !h->tensioned) continue;
         h->sec[k] = hd_model_add_section(m, names[k], lifting ? HD_BASIS_DRIVEN_FREE : HD_BASIS_FREE_FREE,
                                          lifting ? HD_BASIS_DRIVEN_FREE : HD_BASIS_PINNED_FREE, sc->N_u,
-                                         sc->N_y, with_slope, h->rho, h->EA, sc->c_u, sc->c_y);
+                                         h->N_y[k], with_slope, h->rho, h->EA, sc->c_u, sc->c_y);
     }
     /* native backend: the bodies live in the same DAE as the ropes (with external bodies
      * the slots are still named, for the constraint table, but not part of the model) */
@@ -248,6 +293,7 @@ static hd_status build(hd_hoist *h, const hd_scenario *sc, int with_slope, const
                                        k == HD_C_CAR_Y3 || k == HD_C_PULLEY_U2 || k == HD_C_PULLEY_U3);
         if (needed && h->con[k] < 0) return hd_error_set(err, HD_ESYSTEM, "could not build constraint %d", k);
     }
+    m->gauss_points = sc->gauss_points;
     hd_model_set_kinematics(m, hoist_kinematics, h);
     return hd_model_finalize(m, err);
 }

@@ -39,6 +39,11 @@ typedef struct {
      * displacements per slot, which the co-simulation sets before each rope step. */
     int external;
     const double *ext_pos;
+    /* lateral resolution per section slot (hd_hoist_lateral_modes) */
+    int N_y[4];
+    double lateral_halfwaves[4];      /* half-wavelengths of f_lateral on the section at its
+                                       * longest (0 for an absent section) */
+    double f_lateral;                 /* highest excitation frequency to resolve [Hz] */
     int con_body[HD_C_COUNT][2];      /* body slots of each constraint (-1: none) */
     double con_coef[HD_C_COUNT][2];   /* their coefficients: value + sum coef U_slot = g */
     hd_model model;
@@ -79,6 +84,18 @@ double hd_hoist_static_u(const hd_hoist *h, int slot, double t, double xi);
 
 /* Quasi-static tension of section slot k at xi. */
 double hd_hoist_static_tension(const hd_hoist *h, int slot, double t, double xi);
+
+/* Tension that stiffens section slot k laterally at xi (the static tension, divided by
+ * 1 + eps with numerics.lateral_tension = stretched). */
+double hd_hoist_lateral_tension(const hd_hoist *h, int slot, double t, double xi);
+
+/* The lateral resolution rule: for each section slot, the number of half-wavelengths of the
+ * highest excitation frequency f = lateral_harmonics v_max / (2 pi R_d) that fit on it,
+ * 2 f max_t int_0^l dx / c(x) with c = sqrt(T / rho) (the largest over the trip), and
+ * N_y = ceil(N_y_per_halfwave * that), at least 4; or numerics.N_y itself when it is > 0.
+ * Fills h->N_y, h->lateral_halfwaves and h->f_lateral (needs h->prof and the derived
+ * section values). */
+void hd_hoist_lateral_modes(hd_hoist *h);
 
 /* Force scale for Newton's residual test: the weights carried. */
 double hd_hoist_force_scale(const hd_hoist *h);

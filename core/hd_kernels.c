@@ -117,22 +117,33 @@ void hd_lu_solve(int n, const double *LU, const int *piv, double *b)
     }
 }
 
-void hd_gemv_family(int n, const double *restrict A, const double *restrict w1,
-                    const double *restrict B, const double *restrict w2, const double *restrict D,
-                    double kD, const double *restrict D1, double kD1, const double *restrict Cc,
-                    double kC, const double *restrict q, double *restrict y)
+void hd_gemv_family(int n, const double *restrict B, const double *restrict w,
+                    const double *restrict D1, double kD1, const double *restrict Cc, double kC,
+                    const double *restrict q, double *restrict y)
 {
     for (int j = 0; j < n; j++) {
         long o = (long)j * n;
-        const double *a = A + o, *b = B + o, *d = D + o, *c = Cc + o;
-        double x1 = w1[j], x2 = w2[j], xd = kD * q[j], xc = kC * q[j];
+        const double *b = B + o, *c = Cc + o;
+        double xb = w[j], xc = kC * q[j];
         if (D1) {
             const double *d1 = D1 + o;
             double xd1 = kD1 * q[j];
-            for (int i = 0; i < n; i++)
-                y[i] += a[i] * x1 + b[i] * x2 + d[i] * xd + d1[i] * xd1 + c[i] * xc;
+            for (int i = 0; i < n; i++) y[i] += b[i] * xb + d1[i] * xd1 + c[i] * xc;
         } else {
-            for (int i = 0; i < n; i++) y[i] += a[i] * x1 + b[i] * x2 + d[i] * xd + c[i] * xc;
+            for (int i = 0; i < n; i++) y[i] += b[i] * xb + c[i] * xc;
         }
     }
+}
+
+void hd_arrow_mv_add(int n, int p, const double *restrict col, const double *restrict row,
+                     const double *restrict diag, double c, const double *restrict x,
+                     double *restrict y)
+{
+    for (int j = 0; j < p; j++) {
+        const double *a = col + (long)j * n;
+        double xj = c * x[j];
+        for (int i = 0; i < n; i++) y[i] += a[i] * xj;
+    }
+    for (int i = 0; i < p; i++) y[i] += c * hd_dot(n - p, row + (long)i * n + p, x + p);
+    for (int j = p; j < n; j++) y[j] += c * diag[j] * x[j];
 }

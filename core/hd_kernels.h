@@ -23,12 +23,16 @@ void hd_gemv5_add(int m, int n, const double *restrict X0, double c0, const doub
 void hd_gemtv_add(int m, int n, const double *restrict A, const double *restrict x,
                   double *restrict y);
 
-/* The linear residual of one rope family in one pass over its five n x n column-major
- * Galerkin matrices: y += A w1 + B w2 + (kD D + kD1 D1 + kC Cc) q (D1 may be NULL). */
-void hd_gemv_family(int n, const double *restrict A, const double *restrict w1,
-                    const double *restrict B, const double *restrict w2, const double *restrict D,
-                    double kD, const double *restrict D1, double kD1, const double *restrict Cc,
-                    double kC, const double *restrict q, double *restrict y);
+/* The dense part of one rope family's linear residual in one pass over its column-major
+ * n x n Galerkin matrices: y += B w + (kD1 D1 + kC Cc) q (D1 may be NULL). */
+void hd_gemv_family(int n, const double *restrict B, const double *restrict w,
+                    const double *restrict D1, double kD1, const double *restrict Cc, double kC,
+                    const double *restrict q, double *restrict y);
+
+/* y += c X x for an arrow matrix (hd_model.h: p dense columns col, p rows row, diagonal). */
+void hd_arrow_mv_add(int n, int p, const double *restrict col, const double *restrict row,
+                     const double *restrict diag, double c, const double *restrict x,
+                     double *restrict y);
 
 double hd_dot(int n, const double *restrict a, const double *restrict b);
 

@@ -2,6 +2,7 @@
  * sparse pattern of the Newton matrix. */
 #include "hd_model.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,6 +16,10 @@ void hd_model_free(hd_model *m)
         hd_galerkin_free(&m->sec[s].gy);
         free(m->sec[s].qw);
         free(m->sec[s].ops_mem);
+        for (int k = 0; k < 2; k++) {
+            free(m->sec[s].spU[k].col);  /* each hd_arrow is one allocation behind col */
+            free(m->sec[s].spY[k].col);
+        }
         free(m->sec_map[s]);
     }
     free(m->Ap);
@@ -30,7 +35,7 @@ int hd_model_add_section(hd_model *m, const char *name, hd_basis_kind u_kind,
                          hd_basis_kind y_kind, int N_u, int N_y, int with_slope, double rho,
                          double EA, double c_u, double c_y)
 {
-    if (m->finalized || m->n_sec >= HD_MAX_SECTIONS || N_u < 1 || N_y < 1 || N_u > 64 || N_y > 64)
+    if (m->finalized || m->n_sec >= HD_MAX_SECTIONS || N_u < 1 || N_y < 1 || N_u > HD_BASIS_N_MAX || N_y > HD_BASIS_N_MAX)
         return -1;
     hd_section *s = &m->sec[m->n_sec];
     memset(s, 0, sizeof *s);
@@ -81,15 +86,17 @@ void hd_model_set_kinematics(hd_model *m, hd_kinematics_fn fn, const void *ctx)
     m->kin_ctx = ctx;
 }
 
-/* Gauss points for the quadratic and cubic coupling: the integrands are products of up to
- * four slopes, so about twice the number of functions keeps the quadrature error far below
- * the truncation error of the series; forces and energy use the same rule, so the
- * discrete system stays exactly conservative. */
-static hd_status build_quadrature(hd_section *s)
+/* Gauss points for the quadratic and cubic coupling: the integrands are products of three
+ * or four slopes; 3/2 of the number of functions plus 8 changes the default trip by 1e-5
+ * (C1_Y, L2) against twice as many (benchmarks/bench_convergence.c), so the quadrature
+ * error stays far below the truncation error of the series; forces and energy use the same
+ * rule, so the discrete system stays exactly conservative. */
+static hd_status build_quadrature(hd_section *s, int gauss_points)
 {
     int nmax = s->nu > s->ny ? s->nu : s->ny;
-    s->nq = 2 * nmax + 8;
-    if (s->nq > 256) s->nq = 256;
+    s->nq = (3 * nmax) / 2 + 8;
+    if (s->nq > 512) s->nq = 512;
+    if (gauss_points > 0) s->nq = gauss_points;
     size_t count = (size_t)s->nq * (1 + (size_t)s->nu + (size_t)s->ny) + (size_t)s->nq;
     s->qw = calloc(count, sizeof(double));
     if (!s->qw) return HD_ESYSTEM;
@@ -101,6 +108,33 @@ static hd_status build_quadrature(hd_section *s)
         hd_basis_eval(&s->bu, x[g], NULL, s->dU + (size_t)g * s->nu, NULL);
         hd_basis_eval(&s->by, x[g], NULL, s->dY + (size_t)g * s->ny, NULL);
     }
+    return HD_OK;
+}
+
+/* X (column-major, n x n) as an arrow matrix: p is the smallest count of leading indices
+ * outside of which X is diagonal to round-off (relative 1e-13 of its largest entry). */
+static hd_status build_arrow(const double *X, int n, hd_arrow *a)
+{
+    double big = 0;
+    for (int k = 0; k < n * n; k++) big = fabs(X[k]) > big ? fabs(X[k]) : big;
+    int p = 0;
+    for (int j = 0; j < n; j++)
+        for (int i = 0; i < n; i++)
+            if (i != j && fabs(X[(size_t)j * n + i]) > 1e-13 * big) {
+                int lo = i < j ? i : j;
+                if (lo + 1 > p) p = lo + 1;
+            }
+    a->n = n;
+    a->p = p;
+    a->col = malloc((2 * (size_t)p * n + (size_t)n + 1) * sizeof(double));
+    if (!a->col) return HD_ESYSTEM;
+    a->row = a->col + (size_t)p * n;
+    a->diag = a->row + (size_t)p * n;
+    for (int j = 0; j < p; j++)
+        for (int i = 0; i < n; i++) a->col[(size_t)j * n + i] = X[(size_t)j * n + i];
+    for (int i = 0; i < p; i++)
+        for (int j = 0; j < n; j++) a->row[(size_t)i * n + j] = X[(size_t)j * n + i];
+    for (int j = 0; j < n; j++) a->diag[j] = X[(size_t)j * n + j];
     return HD_OK;
 }
 
@@ -124,6 +158,9 @@ static hd_status build_ops(hd_section *s)
     }
     s->dUc = p;
     s->dYc = p + nq * nu;
+    if (build_arrow(s->opsU[0], s->nu, &s->spU[0]) || build_arrow(s->opsU[2], s->nu, &s->spU[1]) ||
+        build_arrow(s->opsY[0], s->ny, &s->spY[0]) || build_arrow(s->opsY[2], s->ny, &s->spY[1]))
+        return HD_ESYSTEM;
     for (size_t g = 0; g < nq; g++) {
         for (size_t j = 0; j < nu; j++) s->dUc[j * nq + g] = s->dU[g * nu + j];
         for (size_t j = 0; j < ny; j++) s->dYc[j * nq + g] = s->dY[g * ny + j];
@@ -265,7 +302,7 @@ hd_status hd_model_finalize(hd_model *m, hd_error *err)
         sc->off = off;
         off += sc->nu + sc->ny;
         if (hd_galerkin_build(&sc->gu, &sc->bu) || hd_galerkin_build(&sc->gy, &sc->by) ||
-            build_quadrature(sc) != HD_OK || build_ops(sc) != HD_OK)
+            build_quadrature(sc, m->gauss_points) != HD_OK || build_ops(sc) != HD_OK)
             return hd_error_set(err, HD_ESYSTEM, "out of memory building section %s", sc->name);
     }
     m->n_q = off + m->n_body;

@@ -40,6 +40,16 @@ typedef struct {
 
 typedef void (*hd_kinematics_fn)(const void *ctx, double t, hd_frame *frame);
 
+/* An "arrow" matrix: diagonal but for its first p rows and columns (the end-slope functions
+ * against everything). Stored as those p dense columns, the p rows beyond them and the
+ * diagonal beyond them. */
+typedef struct {
+    int n, p;
+    double *col;    /* n x p, column-major: X[:, 0..p) */
+    double *row;    /* p x n, row i contiguous: X[i, :) (only j >= p is used) */
+    double *diag;   /* X[j, j] (only j >= p is used) */
+} hd_arrow;
+
 typedef struct {
     char name[16];
     hd_basis bu, by;
@@ -54,6 +64,10 @@ typedef struct {
      * copies of A, B, D, D1, Cc per family, and the slope tables column-major (one
      * contiguous column of nq values per basis function) */
     double *opsU[5], *opsY[5];
+    /* A and D are diagonal but for the rows and columns of the end-slope functions (the
+     * trigonometric functions are orthogonal, and so are their slopes): kept also in
+     * compressed columns, so the residual touches only their nonzeros */
+    hd_arrow spU[2], spY[2];
     double *dUc, *dYc;
     double *ops_mem;
 } hd_section;
@@ -92,6 +106,7 @@ typedef struct {
     int *con_start;                 /* offsets into con_map (2 entries per term) */
     int *con_dof;                   /* the coordinates of the terms */
     double *con_coef;               /* and their coefficients in G */
+    int gauss_points;               /* 0: 2 max(nu, ny) + 8 per section (set before finalize) */
     int finalized;
 } hd_model;
 

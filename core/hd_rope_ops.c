@@ -30,19 +30,21 @@ int hd_residual_scratch_size(const hd_model *m)
     return need;
 }
 
-/* Linear part of one family into r (overwrites). */
+/* Linear part of one family added to r. */
 static void family_linear(const hd_section *sc, const hd_family_coef *c, int field, const double *q,
                           const double *qd, const double *qdd, double *r, double *w)
 {
     int n = field == HD_FIELD_U ? sc->nu : sc->ny;
     double *const *ops = field == HD_FIELD_U ? sc->opsU : sc->opsY;
+    const hd_arrow *sp = field == HD_FIELD_U ? sc->spU : sc->spY;
     double *w1 = w, *w2 = w + n;
     for (int i = 0; i < n; i++) {
         w1[i] = c->cA_acc * qdd[i] + c->cA_vel * qd[i];
         w2[i] = c->cB_vel * qd[i] + c->cB_pos * q[i];
     }
-    hd_gemv_family(n, ops[0], w1, ops[1], w2, ops[2], c->kD, field == HD_FIELD_U ? NULL : ops[3],
-                   c->kD1, ops[4], c->kC, q, r);
+    hd_arrow_mv_add(n, sp[0].p, sp[0].col, sp[0].row, sp[0].diag, 1.0, w1, r);   /* A */
+    hd_arrow_mv_add(n, sp[1].p, sp[1].col, sp[1].row, sp[1].diag, c->kD, q, r);  /* D */
+    hd_gemv_family(n, ops[1], w2, field == HD_FIELD_U ? NULL : ops[3], c->kD1, ops[4], c->kC, q, r);
 }
 
 /* Coupling forces (hd_assemble_nonlinear's formulas) added to ru, ry. */

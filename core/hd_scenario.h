@@ -61,7 +61,15 @@ typedef struct {
 
     /* numerics */
     int N_u;              /* numerics.N_u  longitudinal trigonometric modes per section */
-    int N_y;              /* numerics.N_y  lateral trigonometric modes per section */
+    int N_y;              /* numerics.N_y  lateral trigonometric modes per section; 0 = chosen
+                             per section from the excitation (hd_hoist_lateral_modes) */
+    double N_y_per_halfwave; /* numerics.N_y_per_halfwave  modes per lateral half-wavelength of
+                             the highest excitation frequency, for N_y = 0 */
+    int lateral_harmonics;   /* numerics.lateral_harmonics  highest harmonic of the drum's
+                             rotation frequency the lateral resolution must carry */
+    int lateral_tension;     /* numerics.lateral_tension  HD_LATERAL_* */
+    int gauss_points;        /* numerics.gauss_points  quadrature of the coupling forces per
+                             section; 0 = 2 max(n_u, n_y) + 8 */
     double h;             /* numerics.h [s] time step */
     double rho_inf;       /* numerics.rho_inf spectral radius at infinity, [0, 1] */
     double newton_tol;    /* numerics.newton_tol  relative tolerance on the Newton update */
@@ -74,6 +82,10 @@ typedef struct {
     int output_points;    /* output.points  points per rope section on the output grid */
     double field_rate;    /* output.field_rate [Hz] samples per second of the rope fields */
 } hd_scenario;
+
+/* Which tension stiffens the rope laterally: the paper's T (per unstretched length), or the
+ * geometrically exact T / (1 + eps) of a stretched string (docs/model.md). */
+enum { HD_LATERAL_UNSTRETCHED = 0, HD_LATERAL_STRETCHED = 1 };
 
 /* The paper's base case (MODEL.md section 2) with hoistdyn's numerical defaults. */
 void hd_scenario_default(hd_scenario *sc);

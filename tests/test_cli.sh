@@ -85,7 +85,7 @@ bad "string for a number in a file"         pulley.m_p          run wrong_type.j
 bad "non-integral numerics.N_u in a file"   numerics.N_u        run nonint.json
 bad "non-integral numerics.N_u via --set"   numerics.N_u        run --set numerics.N_u=8.5
 bad "numerics.N_u = 0"                      numerics.N_u        run --set numerics.N_u=0
-bad "numerics.N_u = 65"                     numerics.N_u        run --set numerics.N_u=65
+bad "numerics.N_u = 161"                    numerics.N_u        run --set numerics.N_u=161
 bad "negative conveyance mass in a file"    conveyance.m_c1     run neg_mass.json
 bad "negative conveyance mass via --set"    conveyance.m_c2     run --set conveyance.m_c2=-5
 bad "zero rope diameter in a file"          rope.d              run zero_d.json

@@ -18,6 +18,9 @@ static double drift(hd_hoist *h, const double *q0, double rho_inf, double step, 
     hd_error err;
     hd_run_integrator_params(h, &p);
     p.rho_inf = rho_inf;
+    /* conservation is a property of the converged discrete scheme: iterate far below the
+     * default (which stops at 1 % of the step's first correction, ample for accuracy) */
+    p.newton_tol = 1e-9;
     if (hd_integrator_init(&it, &h->model, &p, &err) || hd_integrator_start(&it, 0, q0, NULL, &err)) {
         printf("%s\n", err.msg);
         exit(1);
@@ -47,6 +50,10 @@ int main(void)
 {
     hd_scenario sc;
     fx_undamped_scenario(&sc);
+    /* the README's figures are for N_u = N_y = 8; with more lateral modes at these large
+     * amplitudes the nonlinear exchange reaches higher frequencies and the drift of the
+     * (only approximately conservative) scheme grows at a given step */
+    sc.N_y = 8;
     hd_hoist h;
     hd_error err;
     REQUIRE_OK(hd_hoist_build(&h, &sc, 1, &err), err);
@@ -75,10 +82,10 @@ int main(void)
     /* large lateral amplitudes: the trapezoidal-like rule is only approximately conservative
      * for the cubic coupling; the drift falls like h^2 */
     double d2 = drift(&h, q0, 1.0, 2e-3, &e0);
-    printf("  nonlinear, rho_inf = 1.0, h = 2 ms: max |E - E0| / E0 = %.3e (E0 = %.4g J)\n", d2, e0);
     double d1 = drift(&h, q0, 1.0, 1e-3, &e0);
-    CHECK(d1 < 1e-3, "nonlinear, rho_inf = 1.0, h = 1 ms, 20 s: max |E - E0| / E0 = %.3e", d1);
-    CHECK(d1 < d2, "the drift falls as the step shrinks (%.3e < %.3e)", d1, d2);
+    CHECK(d2 < 7e-4, "nonlinear, rho_inf = 1.0, h = 2 ms, 20 s: max |E - E0| / E0 = %.3e (< 7e-4)", d2);
+    CHECK(d1 < 1.3e-4, "nonlinear, rho_inf = 1.0, h = 1 ms, 20 s: max |E - E0| / E0 = %.3e (< 1.3e-4)", d1);
+    CHECK(d2 / d1 > 3, "the drift falls about like h^2 as the step halves (ratio %.2f > 3)", d2 / d1);
     double d08 = drift(&h, q0, 0.8, 1e-3, &e0);
     printf("  nonlinear, rho_inf = 0.8, h = 1 ms: max |E - E0| / E0 = %.3e (numerical dissipation)\n", d08);
     CHECK(d08 < 0.05 && d08 >= d1 * 0.5, "rho_inf = 0.8 dissipates at least as much and stays below 5 %% (%.3e)", d08);

@@ -283,6 +283,7 @@ int main(void)
 {
     hd_scenario sc;
     hd_scenario_default(&sc);
+    sc.N_y = 8; /* the tracking checks below were made at N_y = 8 */
     hd_hoist *h = malloc(sizeof *h);
     hd_error err;
     REQUIRE_OK(hd_hoist_build(h, &sc, 1, &err), err);

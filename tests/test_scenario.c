@@ -87,7 +87,7 @@ static void test_defaults(tally *t)
           "default motion");
     CHECK(t, sc.R_d == 2.25 && sc.runout_u == 0.002 && sc.runout_y == 0.002 && sc.g == 9.81,
           "default drum and environment");
-    CHECK(t, sc.N_u == 8 && sc.N_y == 8 && sc.h == 2e-3 && sc.rho_inf == 0.8 &&
+    CHECK(t, sc.N_u == 8 && sc.N_y == 0 && sc.N_y_per_halfwave == 2 && sc.lateral_harmonics == 1 && sc.h == 2e-3 && sc.rho_inf == 0.8 &&
                  sc.newton_tol == 0.01 && sc.newton_max_iter == 12 && sc.reuse_jacobian == 1,
           "default numerics");
     CHECK(t, sc.output_rate == 100 && sc.output_points == 21 && sc.field_rate == 10,
@@ -122,7 +122,7 @@ static void test_key_table(tally *t)
             if (strcmp(k[j].group, k[i].group) == 0 && strcmp(k[i - 1].group, k[i].group) != 0)
                 contiguous = 0;
     }
-    CHECK(t, n == 39, "the table has 39 keys (%zu)", n);
+    CHECK(t, n == 43, "the table has 43 keys (%zu)", n);
     CHECK(t, defaults_ok, "every default is inside its key's range");
     CHECK(t, unique, "every key is found by group and name, no duplicates");
     CHECK(t, documented, "every key has a unit and a doc line");
@@ -445,7 +445,7 @@ static void test_bad_input(tally *t)
     expect_bad(t, "wrong type", BY_LOAD, "{\"rope\": {\"E\": \"1e11\"}}", "\"rope.E\"",
                "expected a number > 0, got a string");
     expect_bad(t, "non-integral int", BY_LOAD, "{\"numerics\": {\"N_u\": 8.5}}",
-               "\"numerics.N_u\"", "expected an integer in 1..64, got 8.5");
+               "\"numerics.N_u\"", "expected an integer in 1..160, got 8.5");
     expect_bad(t, "negative mass", BY_LOAD,
                "{\"description\": \"x\", \"rope\": {\"rho\": 10}, \"pulley\": {\"m_p\": -5}}",
                "test.json: key \"pulley.m_p\": expected a number > 0, got -5", NULL);
@@ -471,7 +471,7 @@ static void test_bad_input(tally *t)
                "\"numerics.reuse_jacobian\"", "true or false");
     expect_bad(t, "runout of 0.1 m", BY_LOAD, "{\"drum\": {\"runout_u\": 0.1}}",
                "\"drum.runout_u\"", "[0, 0.1)");
-    expect_bad(t, "too many modes", BY_LOAD, "{\"numerics\": {\"N_y\": 65}}", "\"numerics.N_y\"",
+    expect_bad(t, "too many modes", BY_LOAD, "{\"numerics\": {\"N_y\": 161}}", "\"numerics.N_y\"",
                NULL);
     expect_bad(t, "infinite number", BY_LOAD, "{\"rope\": {\"E\": 1e999}}", "\"rope.E\"", "inf");
     expect_bad(t, "key given twice", BY_LOAD, "{\"pulley\": {\"m_p\": 1, \"m_p\": 2}}",
@@ -507,7 +507,7 @@ static void test_bad_input(tally *t)
     hd_error err = {0};
     hd_status st = hd_scenario_validate(&sc, &err);
     CHECK(t, st == HD_EINPUT && strcmp(err.msg, "key \"numerics.N_u\": expected an integer in "
-                                                "1..64, got 0") == 0,
+                                                "1..160, got 0") == 0,
           "validate checks ranges of fields set in code: %s", err.msg);
     hd_scenario_default(&sc);
     sc.g = NAN;

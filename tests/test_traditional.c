@@ -164,6 +164,7 @@ int main(int argc, char **argv)
 {
     hd_scenario sc, st;
     hd_scenario_default(&sc);
+    sc.N_y = 8; /* the tracking checks below were made at N_y = 8 */
     st = sc;
     hd_error err;
     REQUIRE_OK(hd_scenario_set(&sc, "system.variant=traditional", &err), err);

@@ -1,0 +1,262 @@
+/* bench_convergence.c - convergence of the default trip in every discretisation parameter:
+ * lateral resolution (numerics.N_y_per_halfwave, the rule behind N_y = 0), N_u, the step h and
+ * the quadrature of the coupling forces, each run against one at twice the resolution, for the
+ * paper's base case and its other studies (c_p = 2e5, V_max = 12 and 15, traditional).
+ * A program, not a test: it measures and prints a table, and writes it as JSON.
+ *
+ *   bench_convergence [--quick] [--json FILE] [--help] */
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include <cjson/cJSON.h>
+
+#include "hd_run.h"
+
+/* What the acceptance of a resolution looks at (docs/model.md, "Resolution"). */
+enum { M_C1U, M_C2U, M_PU, M_C1Y_L2, M_C2Y_L2, M_C1Y_MAX, M_C2Y_MAX, M_C1Y_RMS, M_C2Y_RMS,
+       M_TDL, M_TDR, M_TPL, M_COUNT };
+static const char *metric_name[M_COUNT] = {
+    "C1_U_dyn L2", "C2_U_dyn L2", "P_U_dyn L2", "C1_Y L2", "C2_Y L2", "max|C1_Y|", "max|C2_Y|",
+    "rms C1_Y", "rms C2_Y", "T_drum_left dyn L2", "T_drum_right dyn L2", "T_P_left dyn L2"};
+static const char *metric_key[M_COUNT] = {
+    "C1_U_dyn_l2", "C2_U_dyn_l2", "P_U_dyn_l2", "C1_Y_l2", "C2_Y_l2", "C1_Y_max", "C2_Y_max",
+    "C1_Y_rms", "C2_Y_rms", "T_drum_left_dyn_l2", "T_drum_right_dyn_l2", "T_P_left_dyn_l2"};
+/* the targets of the default resolution: L2 of the vertical responses below 0.5 %, maxima and
+ * RMS of the lateral ones within 1 %, their L2 below 3 %, dynamic tensions within 1 % */
+static const double metric_limit[M_COUNT] = {0.005, 0.005, 0.005, 0.03, 0.03, 0.01, 0.01,
+                                             0.01, 0.01, 0.01, 0.01, 0.01};
+
+typedef struct {
+    int n;                 /* samples */
+    double dt;
+    double *ch[8];         /* C1_U_dyn, C2_U_dyn, P_U_dyn, C1_Y, C2_Y, T_drum_left, T_drum_right, T_P_left */
+    double cpu_s;
+    int N_u, N_y[4];
+} series;
+
+static const char *channel_names[8] = {"C1_U_dyn", "C2_U_dyn", "P_U_dyn", "C1_Y", "C2_Y",
+                                       "T_drum_left", "T_drum_right", "T_P_left"};
+
+static double cpu_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void die(const char *what, const char *msg)
+{
+    fprintf(stderr, "bench_convergence: %s: %s\n", what, msg);
+    exit(1);
+}
+
+/* Runs the base case with the assignments (NULL-terminated) and keeps the channels. */
+static series run_case(const char *const *sets)
+{
+    hd_scenario sc;
+    hd_scenario_default(&sc);
+    hd_error err;
+    for (int i = 0; sets && sets[i]; i++)
+        if (hd_scenario_set(&sc, sets[i], &err) != HD_OK) die(sets[i], err.msg);
+    static hd_hoist h;
+    if (hd_hoist_build(&h, &sc, 1, &err) != HD_OK) die("building the hoist", err.msg);
+    hd_run_result r;
+    double c0 = cpu_now();
+    if (hd_run_trip(&h, 0, NULL, NULL, &r, &err) != HD_OK) die("running the trip", err.msg);
+    series s = {.n = r.n_samples, .dt = 1.0 / sc.output_rate, .cpu_s = cpu_now() - c0, .N_u = sc.N_u};
+    for (int k = 0; k < 4; k++) s.N_y[k] = h.sec[k] >= 0 ? h.N_y[k] : 0;
+    for (int c = 0; c < 8; c++) {
+        s.ch[c] = calloc((size_t)s.n, sizeof(double));
+        int col = hd_observe_find(&r.ch, channel_names[c]);
+        for (int i = 0; col >= 0 && i < s.n; i++) s.ch[c][i] = r.series[(size_t)i * r.ch.n + col];
+    }
+    hd_run_result_free(&r);
+    hd_hoist_free(&h);
+    return s;
+}
+
+static void series_free(series *s)
+{
+    for (int c = 0; c < 8; c++) free(s->ch[c]);
+}
+
+/* Tension minus its centred moving average over `window` seconds: the dynamic part. */
+static void dynamic_part(const double *x, int n, double dt, double window, double *out)
+{
+    int half = (int)lround(0.5 * window / dt);
+    double *cum = malloc((size_t)(n + 1) * sizeof(double));
+    cum[0] = 0;
+    for (int i = 0; i < n; i++) cum[i + 1] = cum[i] + x[i];
+    for (int i = 0; i < n; i++) {
+        int a = i - half < 0 ? 0 : i - half, b = i + half >= n ? n - 1 : i + half;
+        out[i] = x[i] - (cum[b + 1] - cum[a]) / (b - a + 1);
+    }
+    free(cum);
+}
+
+static double rel_l2(const double *a, const double *b, int n)
+{
+    double e = 0, r = 0;
+    for (int i = 0; i < n; i++) e += (a[i] - b[i]) * (a[i] - b[i]), r += b[i] * b[i];
+    return r > 0 ? sqrt(e / r) : 0;
+}
+
+static double max_abs(const double *a, int n)
+{
+    double m = 0;
+    for (int i = 0; i < n; i++) m = fabs(a[i]) > m ? fabs(a[i]) : m;
+    return m;
+}
+
+static double rms(const double *a, int n)
+{
+    double s = 0;
+    for (int i = 0; i < n; i++) s += a[i] * a[i];
+    return sqrt(s / n);
+}
+
+static void metrics(const series *a, const series *ref, double *m)
+{
+    int n = a->n < ref->n ? a->n : ref->n;
+    m[M_C1U] = rel_l2(a->ch[0], ref->ch[0], n);
+    m[M_C2U] = rel_l2(a->ch[1], ref->ch[1], n);
+    m[M_PU] = rel_l2(a->ch[2], ref->ch[2], n);
+    m[M_C1Y_L2] = rel_l2(a->ch[3], ref->ch[3], n);
+    m[M_C2Y_L2] = rel_l2(a->ch[4], ref->ch[4], n);
+    m[M_C1Y_MAX] = fabs(max_abs(a->ch[3], n) / max_abs(ref->ch[3], n) - 1);
+    m[M_C2Y_MAX] = fabs(max_abs(a->ch[4], n) / max_abs(ref->ch[4], n) - 1);
+    m[M_C1Y_RMS] = fabs(rms(a->ch[3], n) / rms(ref->ch[3], n) - 1);
+    m[M_C2Y_RMS] = fabs(rms(a->ch[4], n) / rms(ref->ch[4], n) - 1);
+    double *da = malloc((size_t)n * sizeof(double)), *dr = malloc((size_t)n * sizeof(double));
+    for (int c = 5; c < 8; c++) {
+        dynamic_part(a->ch[c], n, a->dt, 2.0, da);
+        dynamic_part(ref->ch[c], n, ref->dt, 2.0, dr);
+        m[M_TDL + c - 5] = max_abs(dr, n) > 0 ? rel_l2(da, dr, n) : 0;
+    }
+    free(da);
+    free(dr);
+}
+
+typedef struct {
+    const char *study, *label;
+    const char *sets[8];       /* the candidate */
+    const char *ref_sets[8];   /* the reference at twice its resolution */
+} comparison;
+
+static cJSON *rows;
+
+static void compare(const comparison *c)
+{
+    series a = run_case(c->sets), r = run_case(c->ref_sets);
+    double m[M_COUNT];
+    metrics(&a, &r, m);
+    int pass = 1;
+    for (int k = 0; k < M_COUNT; k++) pass &= m[k] <= metric_limit[k];
+    printf("%-12s %-28s N_u %3d N_y %3d/%3d/%3d/%3d cpu %6.2f s (ref %6.2f s)", c->study, c->label,
+           a.N_u, a.N_y[0], a.N_y[1], a.N_y[2], a.N_y[3], a.cpu_s, r.cpu_s);
+    for (int k = 0; k < M_COUNT; k++) printf(" %7.3f", 100 * m[k]);
+    printf("  %s\n", pass ? "converged" : "-");
+    fflush(stdout);
+    cJSON *row = cJSON_CreateObject();
+    cJSON_AddStringToObject(row, "study", c->study);
+    cJSON_AddStringToObject(row, "label", c->label);
+    cJSON *set = cJSON_AddArrayToObject(row, "set"), *rset = cJSON_AddArrayToObject(row, "reference_set");
+    for (int i = 0; c->sets[i]; i++) cJSON_AddItemToArray(set, cJSON_CreateString(c->sets[i]));
+    for (int i = 0; c->ref_sets[i]; i++) cJSON_AddItemToArray(rset, cJSON_CreateString(c->ref_sets[i]));
+    cJSON_AddNumberToObject(row, "N_u", a.N_u);
+    cJSON *ny = cJSON_AddArrayToObject(row, "N_y");
+    for (int k = 0; k < 4; k++) cJSON_AddItemToArray(ny, cJSON_CreateNumber(a.N_y[k]));
+    cJSON_AddNumberToObject(row, "cpu_s", a.cpu_s);
+    cJSON_AddNumberToObject(row, "reference_cpu_s", r.cpu_s);
+    cJSON *err = cJSON_AddObjectToObject(row, "relative_error");
+    for (int k = 0; k < M_COUNT; k++) cJSON_AddNumberToObject(err, metric_key[k], m[k]);
+    cJSON_AddBoolToObject(row, "converged", pass);
+    cJSON_AddItemToArray(rows, row);
+    series_free(&a);
+    series_free(&r);
+}
+
+static void header(void)
+{
+    printf("%-12s %-28s %-30s %-24s", "study", "candidate", "resolution", "cpu");
+    for (int k = 0; k < M_COUNT; k++) printf(" %7.7s", metric_name[k]);
+    printf("\n%-97s", "(relative errors in % against the run at twice the resolution)");
+    for (int k = 0; k < M_COUNT; k++) printf(" %7.2f", 100 * metric_limit[k]);
+    printf("  <- targets\n");
+}
+
+int main(int argc, char **argv)
+{
+    static const struct option opts[] = {{"quick", no_argument, NULL, 'q'},
+                                         {"json", required_argument, NULL, 'j'},
+                                         {"help", no_argument, NULL, 'h'}, {NULL, 0, NULL, 0}};
+    int quick = 0, o;
+    const char *json = "benchmarks/results/convergence.json";
+    while ((o = getopt_long(argc, argv, "qj:h", opts, NULL)) != -1) {
+        if (o == 'q') quick = 1;
+        else if (o == 'j') json = optarg;
+        else {
+            printf("usage: bench_convergence [--quick] [--json FILE]\n"
+                   "  every discretisation parameter of the default trip against twice its\n"
+                   "  resolution; --quick: the default resolution only\n");
+            return o == 'h' ? 0 : 2;
+        }
+    }
+    rows = cJSON_CreateArray();
+    header();
+    static const comparison full[] = {
+        {"lateral", "N_y = 8 (the old default)", {"numerics.N_y=8"}, {"numerics.N_y_per_halfwave=6"}},
+        {"lateral", "1 per half-wave", {"numerics.N_y_per_halfwave=1"}, {"numerics.N_y_per_halfwave=2"}},
+        {"lateral", "1.5 per half-wave", {"numerics.N_y_per_halfwave=1.5"}, {"numerics.N_y_per_halfwave=3"}},
+        {"lateral", "2 per half-wave", {"numerics.N_y_per_halfwave=2"}, {"numerics.N_y_per_halfwave=4"}},
+        {"lateral", "3 per half-wave", {"numerics.N_y_per_halfwave=3"}, {"numerics.N_y_per_halfwave=6"}},
+        {"longitudinal", "N_u = 4", {"numerics.N_u=4"}, {"numerics.N_u=8"}},
+        {"longitudinal", "N_u = 8", {"numerics.N_u=8"}, {"numerics.N_u=16"}},
+        {"step", "h = 4 ms", {"numerics.h=0.004"}, {"numerics.h=0.002"}},
+        {"step", "h = 2 ms", {"numerics.h=0.002"}, {"numerics.h=0.001"}},
+    };
+    (void)full;
+    static const comparison cases[] = {
+        {"base", "default resolution", {NULL}, {"numerics.N_y_per_halfwave=6", "numerics.N_u=16", "numerics.h=0.001"}},
+        {"c_p=2e5", "default resolution", {"pulley.c_p=2e5"}, {"pulley.c_p=2e5", "numerics.N_y_per_halfwave=6", "numerics.N_u=16", "numerics.h=0.001"}},
+        {"V_max=12", "default resolution", {"motion.v_max=12"}, {"motion.v_max=12", "numerics.N_y_per_halfwave=6", "numerics.N_u=16", "numerics.h=0.001"}},
+        {"V_max=15", "default resolution", {"motion.v_max=15"}, {"motion.v_max=15", "numerics.N_y_per_halfwave=6", "numerics.N_u=16", "numerics.h=0.001"}},
+        {"traditional", "default resolution", {"system.variant=traditional"}, {"system.variant=traditional", "numerics.N_y_per_halfwave=6", "numerics.N_u=16", "numerics.h=0.001"}},
+    };
+    if (!quick) {
+        for (size_t i = 0; i < sizeof full / sizeof *full; i++) compare(&full[i]);
+        /* quadrature: twice the points of the largest section, everywhere */
+        static hd_hoist h;
+        hd_scenario sc;
+        hd_error err;
+        hd_scenario_default(&sc);
+        if (hd_hoist_build(&h, &sc, 1, &err) != HD_OK) die("building the hoist", err.msg);
+        int nq = 0;
+        for (int s = 0; s < h.model.n_sec; s++) nq = h.model.sec[s].nq > nq ? h.model.sec[s].nq : nq;
+        hd_hoist_free(&h);
+        static char twice[64];
+        snprintf(twice, sizeof twice, "numerics.gauss_points=%d", 2 * nq);
+        comparison q = {"quadrature", "default Gauss points", {NULL}, {twice}};
+        compare(&q);
+    }
+    for (size_t i = 0; i < (quick ? 1 : sizeof cases / sizeof *cases); i++) compare(&cases[i]);
+    cJSON *doc = cJSON_CreateObject();
+    cJSON_AddStringToObject(doc, "benchmark", "convergence");
+    cJSON_AddStringToObject(doc, "hoistdyn_version", HD_VERSION);
+    cJSON_AddItemToObject(doc, "rows", rows);
+    char *text = cJSON_Print(doc);
+    FILE *f = json ? fopen(json, "w") : NULL;
+    if (f) {
+        fputs(text, f);
+        fclose(f);
+    } else if (json) {
+        fprintf(stderr, "bench_convergence: cannot write %s\n", json);
+    }
+    free(text);
+    cJSON_Delete(doc);
+    return 0;
+}
