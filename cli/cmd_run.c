@@ -123,7 +123,15 @@ static cJSON *run_record(const hd_hoist *h, const hd_run_result *r, int fields)
     cJSON_AddNumberToObject(t, "simulated_s", r->t_end);
     cJSON_AddNumberToObject(t, "step_s", r->h);
     cJSON *s = cJSON_AddObjectToObject(o, "solver");
-    cJSON_AddStringToObject(s, "method", "generalized-alpha (index 3, scaled), KLU");
+    cJSON_AddStringToObject(s, "method", r->stats.block_factorizations
+                                             ? "generalized-alpha (index 3, scaled), structured "
+                                               "modified Newton (block LU + constraint Schur "
+                                               "complement), full Newton with KLU as fallback"
+                                             : "generalized-alpha (index 3, scaled), full Newton, KLU");
+    cJSON_AddNumberToObject(s, "residual_evaluations", (double)r->stats.residuals);
+    cJSON_AddNumberToObject(s, "block_factorizations", (double)r->stats.block_factorizations);
+    cJSON_AddNumberToObject(s, "full_newton_fallbacks", (double)r->stats.fallbacks);
+    cJSON_AddNumberToObject(s, "max_estimated_iteration_error_m", r->stats.max_update_error);
     cJSON_AddNumberToObject(s, "steps", (double)r->stats.steps);
     cJSON_AddNumberToObject(s, "newton_iterations", (double)r->stats.newton_iterations);
     cJSON_AddNumberToObject(s, "factorizations", (double)r->factorizations);
@@ -132,6 +140,19 @@ static cJSON *run_record(const hd_hoist *h, const hd_run_result *r, int fields)
     cJSON_AddNumberToObject(s, "max_constraint_residual_m", r->stats.max_constraint_residual);
     cJSON_AddNumberToObject(s, "max_equilibrium_residual_N", r->stats.max_residual);
     cJSON_AddNumberToObject(s, "coordinates", h->model.n_q);
+    cJSON *res = cJSON_AddObjectToObject(o, "resolution");
+    char why[512];
+    hd_hoist_describe_resolution(h, why, sizeof why);
+    cJSON_AddStringToObject(res, "description", why);
+    cJSON_AddNumberToObject(res, "N_u", h->sc.N_u);
+    cJSON *ny = cJSON_AddArrayToObject(res, "N_y_per_section");
+    cJSON *hw = cJSON_AddArrayToObject(res, "lateral_halfwaves_per_section");
+    for (int k = 0; k < 4; k++)
+        if (h->sec[k] >= 0) {
+            cJSON_AddItemToArray(ny, cJSON_CreateNumber(h->N_y[k]));
+            cJSON_AddItemToArray(hw, cJSON_CreateNumber(h->lateral_halfwaves[k]));
+        }
+    cJSON_AddNumberToObject(res, "lateral_frequency_Hz", h->f_lateral);
     cJSON_AddNumberToObject(s, "constraints", h->model.n_con);
     cJSON_AddNumberToObject(o, "wall_time_s", r->wall_s);
     cJSON_AddNumberToObject(o, "real_time_factor", r->t_end / r->wall_s);
@@ -173,17 +194,20 @@ static int write_outputs(const char *dir, const hd_hoist *h, const hd_run_result
 
 static void print_summary(const hd_hoist *h, const hd_run_result *r, const char *dir)
 {
-    printf("hoistdyn %s: %s system, backend %s, N_u = %d, N_y = %d, h = %.3g s\n", HD_VERSION,
-           h->tensioned ? "tensioned" : "traditional", r->backend, h->sc.N_u, h->sc.N_y, r->h);
+    char why[512];
+    hd_hoist_describe_resolution(h, why, sizeof why);
+    printf("hoistdyn %s: %s system, backend %s, h = %.3g s\n  resolution: %s\n", HD_VERSION,
+           h->tensioned ? "tensioned" : "traditional", r->backend, r->h, why);
     if (strcmp(r->backend, "native"))
         printf("  co-simulation: %.2f iterations per step (at most %ld), interface residual below %.2g m\n",
                (double)r->cosim.iterations / (r->cosim.steps ? r->cosim.steps : 1), r->cosim.max_iterations_in_step,
                r->cosim.max_interface_residual);
     printf("  trip %.2f s simulated to %.2f s in %.3f s wall (%.0f x real time)\n",
            hd_hoist_trip_time(h), r->t_end, r->wall_s, r->t_end / r->wall_s);
-    printf("  %ld steps, %ld Newton iterations, %ld factorizations + %ld refactorizations, %ld retries\n",
-           r->stats.steps, r->stats.newton_iterations, r->factorizations, r->refactorizations,
-           r->stats.retries);
+    printf("  %ld steps, %ld Newton iterations, %ld block factorizations, %ld full-Newton fallbacks "
+           "(%ld KLU factorizations), %ld retries\n",
+           r->stats.steps, r->stats.newton_iterations, r->stats.block_factorizations, r->stats.fallbacks,
+           r->factorizations + r->refactorizations, r->stats.retries);
     printf("  max constraint residual %.2e m\n", r->stats.max_constraint_residual);
     for (size_t k = 0; k < sizeof summary_channels / sizeof *summary_channels; k++) {
         double t = 0, v = channel_max(r, summary_channels[k], &t);

@@ -159,6 +159,23 @@ void hd_hoist_lateral_modes(hd_hoist *h)
     }
 }
 
+void hd_hoist_describe_resolution(const hd_hoist *h, char *buf, size_t len)
+{
+    const hd_scenario *sc = &h->sc;
+    int n = snprintf(buf, len, "N_u = %d; N_y =", sc->N_u);
+    for (int k = 0; k < 4 && n < (int)len; k++)
+        if (h->sec[k] >= 0) n += snprintf(buf + n, len - (size_t)n, "%s%d", k ? " / " : " ", h->N_y[k]);
+    if (n >= (int)len) return;
+    if (sc->N_y > 0)
+        snprintf(buf + n, len - (size_t)n, " (numerics.N_y set)");
+    else
+        snprintf(buf + n, len - (size_t)n,
+                 " (%g per half-wavelength of %.3g Hz, harmonic %d of the drum at %g m/s: "
+                 "%.1f / %.1f half-waves on the lifting / compensating ropes at their longest)",
+                 sc->N_y_per_halfwave, h->f_lateral, sc->lateral_harmonics, sc->v_max,
+                 h->lateral_halfwaves[HD_S1], h->lateral_halfwaves[HD_S2]);
+}
+
 double hd_hoist_static_u(const hd_hoist *h, int slot, double t, double xi)
 {
     double l[4], ub[HD_B_COUNT];

@@ -97,6 +97,9 @@ double hd_hoist_lateral_tension(const hd_hoist *h, int slot, double t, double xi
  * section values). */
 void hd_hoist_lateral_modes(hd_hoist *h);
 
+/* One line saying what resolution the model has and why (the rule or the user's N_y). */
+void hd_hoist_describe_resolution(const hd_hoist *h, char *buf, size_t len);
+
 /* Force scale for Newton's residual test: the weights carried. */
 double hd_hoist_force_scale(const hd_hoist *h);
 

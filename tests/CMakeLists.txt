@@ -22,6 +22,7 @@ add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_
 hd_test(trip)
 hd_test(failure)
 hd_test(numfmt)
+hd_test(convergence)
 target_link_libraries(test_numfmt hd_numfmt)
 hd_test(fft)
 target_link_libraries(test_fft hoistdyn_analysis)

@@ -1,0 +1,75 @@
+/* The default resolution is converged where lateral waves must be resolved. The first 30 s
+ * of the default trip (C2 descending on the lengthening right lifting rope, the compensating
+ * rope on its side shortening from its longest: the lateral waves of 0.97 Hz need every mode
+ * the rule gives) at the default resolution, against the same trip at twice the lateral
+ * resolution (numerics.N_y_per_halfwave = 4). The bounds are the measured errors with a
+ * margin, far inside the targets of docs/model.md ("Resolution"); the old default N_y = 8
+ * fails the same check, so the test notices when the rule or the basis stops resolving the
+ * waves. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hd_run.h"
+#include "test_util.h"
+
+#define T_END 30.0
+
+typedef struct {
+    int n;
+    double *c1y, *c2y, *c1u;
+} trace;
+
+static int run(const char *set, trace *tr)
+{
+    hd_scenario sc;
+    hd_scenario_default(&sc);
+    hd_error err;
+    if (set && hd_scenario_set(&sc, set, &err) != HD_OK) return printf("FAIL: %s\n", err.msg), 1;
+    static hd_hoist h;
+    hd_run_result r;
+    if (hd_hoist_build(&h, &sc, 1, &err) != HD_OK || hd_run_trip_until(&h, 0, T_END, NULL, NULL, &r, &err) != HD_OK)
+        return printf("FAIL: %s\n", err.msg), 1;
+    tr->n = r.n_samples;
+    double **dst[3] = {&tr->c1y, &tr->c2y, &tr->c1u};
+    const char *names[3] = {"C1_Y", "C2_Y", "C1_U_dyn"};
+    for (int c = 0; c < 3; c++) {
+        *dst[c] = malloc((size_t)tr->n * sizeof(double));
+        int col = hd_observe_find(&r.ch, names[c]);
+        for (int i = 0; i < tr->n; i++) (*dst[c])[i] = r.series[(size_t)i * r.ch.n + col];
+    }
+    hd_run_result_free(&r);
+    hd_hoist_free(&h);
+    return 0;
+}
+
+static double rel_l2(const double *a, const double *b, int n)
+{
+    double e = 0, s = 0;
+    for (int i = 0; i < n; i++) e += (a[i] - b[i]) * (a[i] - b[i]), s += b[i] * b[i];
+    return sqrt(e / s);
+}
+
+static double max_rel(const double *a, const double *b, int n)
+{
+    double ma = 0, mb = 0;
+    for (int i = 0; i < n; i++) ma = fmax(ma, fabs(a[i])), mb = fmax(mb, fabs(b[i]));
+    return fabs(ma / mb - 1);
+}
+
+int main(void)
+{
+    trace def, fine, old;
+    if (run(NULL, &def) || run("numerics.N_y_per_halfwave=4", &fine) || run("numerics.N_y=8", &old)) return 1;
+    int n = def.n;
+    double e2 = rel_l2(def.c2y, fine.c2y, n), e1 = rel_l2(def.c1y, fine.c1y, n);
+    double m2 = max_rel(def.c2y, fine.c2y, n), eu = rel_l2(def.c1u, fine.c1u, n);
+    CHECK(e2 < 2e-4, "C2_Y at the default resolution against twice it, first %.0f s: L2 %.4f %% (< 0.02 %%)", T_END, 100 * e2);
+    CHECK(e1 < 6e-4, "C1_Y: L2 %.4f %% (< 0.06 %%)", 100 * e1);
+    CHECK(m2 < 2e-4, "max |C2_Y|: %.4f %% (< 0.02 %%)", 100 * m2);
+    CHECK(eu < 1e-5, "C1_U_dyn: L2 %.2e (< 1e-5)", eu);
+    double o2 = rel_l2(old.c2y, fine.c2y, n);
+    CHECK(o2 > 20 * e2 && o2 > 5e-3, "the old default N_y = 8 is not converged there: C2_Y L2 %.2f %%", 100 * o2);
+    return tu_finish();
+}
