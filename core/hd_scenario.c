@@ -123,8 +123,8 @@ static const hd_scenario_key keys[] = {
         "Newton iterations per step before the step fails"),
     {.group = "numerics", .name = "reuse_jacobian", .type = HD_KEY_BOOL,
      .offset = offsetof(hd_scenario, reuse_jacobian), CLOSED(0, 1), .def = 1, .unit = "-",
-     .doc = "keep the LU factors across Newton iterations and steps, refactor when "
-            "convergence slows"},
+     .doc = "true: structured modified Newton (block LU per section and family, constraint "
+            "Schur complement), full Newton as fallback; false: full Newton every iteration"},
 
     DBL("output", "rate", output_rate, POSITIVE, 100, "Hz",
         "samples per second of the time series; <= 1 / numerics.h"),
