@@ -14,12 +14,17 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <cjson/cJSON.h>
+
 #include "hd_run.h"
 
 #define MAX_REPEAT 1000
 
 typedef struct {
-    int n, reuse;                 /* N_u = N_y, numerics.reuse_jacobian */
+    int n, ny, reuse;             /* N_u, N_y (0 = the rule), numerics.reuse_jacobian */
+    double per_halfwave;          /* numerics.N_y_per_halfwave with ny = 0 */
+    double cpu[MAX_REPEAT];       /* process CPU seconds of the trip, one per repetition */
+    double cpu_median;
     hd_hoist hoist;               /* must not move once built */
     double wall[MAX_REPEAT];      /* one per repetition */
     hd_run_result last;           /* counters of the last repetition (no series kept) */
@@ -96,11 +101,20 @@ static void build(hd_hoist *h, const hd_scenario *sc)
 }
 
 /* One timed trip without rope fields; keeps the counters, frees the series. */
+static double cpu_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
 static void time_trip(speed_cfg *c, int rep)
 {
     hd_error err;
     hd_run_result res;
+    double c0 = cpu_now();
     if (hd_run_trip(&c->hoist, 0, NULL, NULL, &res, &err) != HD_OK) die("running the trip", &err);
+    c->cpu[rep] = cpu_now() - c0;
     c->wall[rep] = res.wall_s;
     free(res.series);
     res.series = NULL;
@@ -112,18 +126,70 @@ static void speed_row(const speed_cfg *c, char *buf, size_t len, int csv)
     const hd_run_result *r = &c->last;
     double steps = (double)r->stats.steps;
     snprintf(buf, len,
-             csv ? "%d,%d,%d,%.6g,%.6f,%.0f,%.2f,%ld,%.3f,%ld,%ld"
-                 : "%4d %3d %6d %8.2e %9.3f %10.0f %8.2f %7ld %7.3f %7ld %8ld",
-             c->n, c->reuse, c->hoist.model.n_q, r->h, c->median, steps / c->median,
-             r->t_end / c->median, r->stats.steps, (double)r->stats.newton_iterations / steps,
-             r->factorizations, r->refactorizations);
+             csv ? "%d,%d,%d,%d,%d,%d,%.6g,%.6f,%.6f,%.0f,%.2f,%ld,%.3f,%ld,%ld"
+                 : "%4d %3d/%3d/%3d %3d %6d %8.2e %9.3f %9.3f %10.0f %8.2f %7ld %7.3f %7ld %8ld",
+             c->n, c->hoist.N_y[0], c->hoist.N_y[1], c->hoist.N_y[3], c->reuse, c->hoist.model.n_q,
+             r->h, c->cpu_median, c->median, steps / c->median, r->t_end / c->median, r->stats.steps,
+             (double)r->stats.newton_iterations / steps, r->stats.block_factorizations,
+             r->factorizations + r->refactorizations);
+}
+
+/* Table 1 as benchmarks/results/trip.json (machine described), for later comparison. */
+static void write_json(const speed_cfg *cfg, int n, int repeat)
+{
+    char model[256] = "unknown", line[512];
+    FILE *f = fopen("/proc/cpuinfo", "r");
+    while (f && fgets(line, sizeof line, f)) {
+        char *colon = strchr(line, ':');
+        if (strncmp(line, "model name", 10) == 0 && colon) {
+            snprintf(model, sizeof model, "%s", colon + 2);
+            model[strcspn(model, "\n")] = 0;
+            break;
+        }
+    }
+    if (f) fclose(f);
+    cJSON *doc = cJSON_CreateObject();
+    cJSON_AddStringToObject(doc, "benchmark", "trip");
+    cJSON_AddStringToObject(doc, "hoistdyn_version", HD_VERSION);
+    cJSON *mach = cJSON_AddObjectToObject(doc, "machine");
+    cJSON_AddStringToObject(mach, "cpu", model);
+    cJSON_AddNumberToObject(mach, "cpus_online", (double)sysconf(_SC_NPROCESSORS_ONLN));
+    struct utsname u;
+    if (uname(&u) == 0) cJSON_AddStringToObject(mach, "kernel", u.release);
+    cJSON_AddNumberToObject(doc, "repetitions", repeat);
+    cJSON *rows = cJSON_AddArrayToObject(doc, "configurations");
+    for (int c = 0; c < n; c++) {
+        const hd_run_result *r = &cfg[c].last;
+        cJSON *row = cJSON_CreateObject();
+        cJSON_AddNumberToObject(row, "N_u", cfg[c].n);
+        cJSON *ny = cJSON_AddArrayToObject(row, "N_y");
+        for (int k = 0; k < 4; k++) cJSON_AddItemToArray(ny, cJSON_CreateNumber(cfg[c].hoist.N_y[k]));
+        cJSON_AddBoolToObject(row, "structured_newton", cfg[c].reuse);
+        cJSON_AddNumberToObject(row, "coordinates", cfg[c].hoist.model.n_q);
+        cJSON_AddNumberToObject(row, "h_s", r->h);
+        cJSON_AddNumberToObject(row, "cpu_median_s", cfg[c].cpu_median);
+        cJSON_AddNumberToObject(row, "wall_median_s", cfg[c].median);
+        cJSON_AddNumberToObject(row, "steps", (double)r->stats.steps);
+        cJSON_AddNumberToObject(row, "newton_per_step", (double)r->stats.newton_iterations / (double)r->stats.steps);
+        cJSON_AddItemToArray(rows, row);
+    }
+    char *text = cJSON_Print(doc);
+    mkdir("benchmarks/results", 0777);
+    FILE *o = fopen("benchmarks/results/trip.json", "w");
+    if (o) {
+        fputs(text, o);
+        fclose(o);
+        printf("  (also in benchmarks/results/trip.json)\n");
+    }
+    free(text);
+    cJSON_Delete(doc);
 }
 
 static const char *speed_head =
-    "   N  JR   n_q    h [s]  wall [s]  steps/s [-]  RTF [-]   steps  Newt/st   fresh  refact.";
+    " N_u N_y (lift/comp/lift) JR  n_q    h [s]   cpu [s]  wall [s]  steps/s [-]  RTF [-]   steps  Newt/st  blockLU    KLU";
 static const char *speed_csv_head =
-    "N,reuse_jacobian,n_q,h_s,wall_median_s,steps_per_s,real_time_factor,steps,"
-    "newton_per_step,factorizations,refactorizations";
+    "N_u,N_y_lift_left,N_y_comp,N_y_lift_right,reuse_jacobian,n_q,h_s,cpu_median_s,wall_median_s,"
+    "steps_per_s,real_time_factor,steps,newton_per_step,block_factorizations,klu_factorizations";
 
 /* ---- accuracy -------------------------------------------------------------------------- */
 
@@ -202,12 +268,17 @@ int main(int argc, char **argv)
     hd_scenario_default(&base);
 
     /* ---- Table 1 (and 3): the configurations, repetitions interleaved round-robin ---- */
+    /* the benchmark configuration N_u = N_y = 8 (the old default), the default resolution
+     * (the lateral rule), a finer rule, and full Newton at N = 8 */
     enum { NCFG = 5 };
-    static speed_cfg cfg[NCFG] = {{.n = 4, .reuse = 1}, {.n = 8, .reuse = 1}, {.n = 12, .reuse = 1},
-                                  {.n = 16, .reuse = 1}, {.n = 8, .reuse = 0}};
+    static speed_cfg cfg[NCFG] = {{.n = 8, .ny = 8, .reuse = 1}, {.n = 8, .ny = 0, .per_halfwave = 2, .reuse = 1},
+                                  {.n = 8, .ny = 0, .per_halfwave = 3, .reuse = 1}, {.n = 16, .ny = 16, .reuse = 1},
+                                  {.n = 8, .ny = 8, .reuse = 0}};
     for (int c = 0; c < NCFG; c++) {
         hd_scenario sc = base;
-        sc.N_u = sc.N_y = cfg[c].n;
+        sc.N_u = cfg[c].n;
+        sc.N_y = cfg[c].ny;
+        if (cfg[c].per_halfwave > 0) sc.N_y_per_halfwave = cfg[c].per_halfwave;
         sc.reuse_jacobian = cfg[c].reuse;
         build(&cfg[c].hoist, &sc);
     }
@@ -218,12 +289,15 @@ int main(int argc, char **argv)
         fprintf(stderr, ".");
     }
     fprintf(stderr, "\n");
-    for (int c = 0; c < NCFG; c++) cfg[c].median = median(cfg[c].wall, repeat);
+    for (int c = 0; c < NCFG; c++) {
+        cfg[c].median = median(cfg[c].wall, repeat);
+        cfg[c].cpu_median = median(cfg[c].cpu, repeat);
+    }
 
     char row[512];
     double t_end = cfg[0].last.t_end;
-    printf("Table 1: speed vs model size (N = N_u = N_y, default h, no rope fields, "
-           "median of %d, t_end = %.2f s)\n", repeat, t_end);
+    printf("Table 1: speed vs model size (default h, no rope fields, median of %d, "
+           "t_end = %.2f s; cpu = process CPU seconds of the trip)\n", repeat, t_end);
     printf("  JR = numerics.reuse_jacobian, RTF = simulated time / wall, fresh/refact. = "
            "LU factorisations with / without pivoting\n");
     printf("%s\n", speed_head);
@@ -236,19 +310,20 @@ int main(int argc, char **argv)
     }
     csv_close(f);
 
-    printf("\nTable 3: LU factor reuse at N = 8, default h (median of %d, same round-robin)\n",
-           repeat);
+    write_json(cfg, NCFG, repeat);
+    printf("\nTable 3: structured Newton against full Newton at N = 8, default h (median of %d, "
+           "same round-robin)\n", repeat);
     printf("%s\n", speed_head);
     f = csv_open(csv_dir, "table3_jacobian_reuse.csv");
     if (f) fprintf(f, "%s\n", speed_csv_head);
-    for (int c = 1; c < NCFG; c += 3) {
+    for (int c = 0; c < NCFG; c += 4) {
         speed_row(&cfg[c], row, sizeof row, 0);
         printf("%s\n", row);
         if (f) speed_row(&cfg[c], row, sizeof row, 1), fprintf(f, "%s\n", row);
     }
     csv_close(f);
-    printf("  reuse gain: full Newton takes %.2fx the wall time of modified Newton "
-           "(%.2f s vs %.2f s)\n", cfg[4].median / cfg[1].median, cfg[4].median, cfg[1].median);
+    printf("  full Newton takes %.2fx the CPU time of the structured solve (%.3f s vs %.3f s)\n",
+           cfg[4].cpu_median / cfg[0].cpu_median, cfg[4].cpu_median, cfg[0].cpu_median);
     for (int c = 0; c < NCFG; c++) hd_hoist_free(&cfg[c].hoist);
 
     /* ---- Table 2: accuracy vs step size at N = 8 ---- */
@@ -257,7 +332,7 @@ int main(int argc, char **argv)
     int nh = quick ? 2 : 5;
     double h_ref = quick ? 2.5e-4 : 1.25e-4;
     hd_scenario sc = base;
-    sc.N_u = sc.N_y = 8;
+    sc.N_u = sc.N_y = 8;  /* the step's accuracy at the benchmark configuration */
     sc.output_rate = 100;
     sc.h = h_ref;
     fflush(stdout);
