@@ -3,8 +3,10 @@
 #   make run    the paper's default scenario: out/default/{timeseries,fields}.csv, run.json,
 #               its analysis (spectra, wavelet scalograms, envelopes, dangerous sections) and plots
 #   make test   the test suite, then once more under AddressSanitizer + UBSan
-#   make bench  the speed and accuracy benchmark tables
+#   make bench  the speed and accuracy benchmark tables, also as JSON in benchmarks/results/
+#               (LUMPED_FLAGS=--quick shortens the lumped-mass comparison to a smoke run)
 JOBS ?= 2
+LUMPED_FLAGS ?=
 BUILD ?= build
 ASAN_BUILD ?= build-asan
 
@@ -46,7 +48,7 @@ test-asan: deps
 bench: build
 	./$(BUILD)/benchmarks/bench_trip
 	./$(BUILD)/benchmarks/bench_backends
-	./$(BUILD)/benchmarks/bench_lumped
+	./$(BUILD)/benchmarks/bench_lumped $(LUMPED_FLAGS)
 	./$(BUILD)/benchmarks/bench_cwt
 	./$(BUILD)/benchmarks/bench_modes
 

@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "bench_json.h"
 #include "hd_cwt.h"
 #include "hd_fft.h"
 #include "hd_run.h"
@@ -59,6 +60,8 @@ int main(void)
         {80, 1000, 0.2, 20, 100, "1 kHz sampling"},
     };
     printf("Morlet CWT (omega0 = 6, FFT-based, FFTW_ESTIMATE plans), best of 5\n\n");
+    cJSON *doc = bench_json_new("bench_cwt", "Morlet CWT and FFT spectrum speed, best of 5 runs");
+    cJSON *rows = bench_json_table(doc, "cwt", "wall time of one CWT and one FFT spectrum per case");
     printf("%-6s %-6s %-8s %-12s %-7s %-8s %-10s %-12s %-12s %s\n", "T [s]", "fs", "samples", "band [Hz]", "scales",
            "FFT n", "CWT [ms]", "per scale", "FFT spec.", "note");
     for (size_t c = 0; c < sizeof cases / sizeof *cases; c++) {
@@ -76,9 +79,23 @@ int main(void)
         snprintf(band, sizeof band, "%g-%g", cases[c].fmin, cases[c].fmax);
         printf("%-6.0f %-6.0f %-8d %-12s %-7d %-8d %-10.1f %-12.3f %-12.3f %s\n", cases[c].T, cases[c].fs, n, band,
                cases[c].nscales, npad, 1e3 * tc, 1e3 * tc / cases[c].nscales, 1e3 * ts, cases[c].note);
+        cJSON *r = bench_json_row(rows);
+        cJSON_AddNumberToObject(r, "T_s", cases[c].T);
+        cJSON_AddNumberToObject(r, "fs_hz", cases[c].fs);
+        cJSON_AddNumberToObject(r, "samples", n);
+        cJSON_AddNumberToObject(r, "fmin_hz", cases[c].fmin);
+        cJSON_AddNumberToObject(r, "fmax_hz", cases[c].fmax);
+        cJSON_AddNumberToObject(r, "scales", cases[c].nscales);
+        cJSON_AddNumberToObject(r, "fft_n", npad);
+        cJSON_AddNumberToObject(r, "cwt_ms", 1e3 * tc);
+        cJSON_AddNumberToObject(r, "cwt_per_scale_ms", 1e3 * tc / cases[c].nscales);
+        cJSON_AddNumberToObject(r, "spectrum_ms", 1e3 * ts);
+        cJSON_AddStringToObject(r, "note", cases[c].note);
         (void)ridge;
         free(x);
     }
     printf("\n(times in ms; 'per scale' is one inverse FFT plus the product and |W|^2 of one scale)\n");
-    return 0;
+    int bad = bench_json_write(doc, NULL);
+    cJSON_Delete(doc);
+    return bad ? 1 : 0;
 }

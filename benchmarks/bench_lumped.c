@@ -1,225 +1,342 @@
-/* bench_lumped.c - hoistdyn's assumed-mode ropes with implicit generalized-alpha against an
- * explicit lumped-mass rope code (springs and point masses, central differences at its
- * stability limit), at equal accuracy.
+/* bench_lumped.c - hoistdyn's assumed modes (implicit generalized-alpha, through the library:
+ * hd_hoist_build + hd_run_trip) against the explicit lumped-mass code of benchmarks/lumped on
+ * the full moving trip with lateral motion, at equal accuracy (docs/benchmarks.md).
  *
- * Problem: the loop frozen at the start of the trip (l = 853 / 30 / 853 / 30 m), longitudinal,
- * undamped, a step force of 10 kN on C1 at t = 0; the response U_C1(t) over 10 s. The
- * reference is the assumed-mode model at N_u = 24, h = 0.05 ms; its distance to the finest
- * lumped run is printed (both converge to the same continuum). For each method the table
- * gives the relative L2 error of U_C1 and the wall time (median of 3); the last lines name
- * the cheapest run of each below 1 % and 0.1 %. A program, not a test.
+ *  1. validation on the loop frozen at t = 0 (constant forces on C1 from rest, axial and
+ *     lateral) and on the first seconds of the trip;
+ *  2. the reference: hoistdyn at the finest resolution, Richardson-extrapolated in h, checked
+ *     against the Richardson-extrapolated finest lumped runs;
+ *  3. work-precision: relative L2 error of each channel over the whole trip against CPU time,
+ *     several (N_u, N_y, h) for the assumed modes and several dx (step at the stability
+ *     limit) for the lumped masses; the cheapest run of each below 1 % and 0.1 %.
+ * Tables on stdout, and as JSON in benchmarks/results/bench_lumped.json. A program, not a test.
  *
- * The lumped model is also an independent check of the continuum model: at dx = 2.5 m it
- * agrees with the assumed modes to 2e-6 in L2. */
+ *   bench_lumped [SCENARIO.json] [--set KEY=VALUE ...] [--quick] [--json-dir DIR] [--help] */
+#include <getopt.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "hd_hoist.h"
-#include "hd_integrator.h"
-#include "hd_run.h"
+#include "bench_json.h"
+#include "bench_lumped_runs.h"
 
-enum { SAMPLES = 1250 }; /* U_C1 every 8 ms over 10 s */
-static const double DT_OUT = 8e-3, F_STEP = 1e4; /* 10 s = SAMPLES * DT_OUT */
+extern void openblas_set_num_threads(int n) __attribute__((weak));
 
 typedef struct {
-    const hd_hoist *h;
-    int body;
-} forced;
+    int N_u, N_y;
+    double h;
+} am_cfg;
 
-static void forced_kinematics(const void *ctx, double t, hd_frame *fr)
+typedef struct {
+    char method[24];
+    int N_u, N_y;          /* assumed modes */
+    double dx;             /* lumped masses */
+    double h, cpu, wall, err[BL_NCH], max;
+    int ingredient;        /* part of the reference: its error is the extrapolation's estimate */
+} row;
+
+static void usage(FILE *f)
 {
-    const forced *f = ctx;
-    f->h->model.kinematics(f->h, t, fr); /* the hoist's own (frozen) frame */
-    fr->body_f[f->body] += F_STEP;
+    fprintf(f, "Usage: bench_lumped [SCENARIO.json] [options]\n"
+               "Assumed modes against explicit lumped masses on the whole trip (docs/benchmarks.md).\n\n"
+               "  -s, --set KEY=VALUE  override one scenario key; repeatable\n"
+               "  -q, --quick          smoke run: the first 20 s, fewer and coarser runs (about a minute)\n"
+               "  -j, --json-dir DIR   where bench_lumped.json goes (default benchmarks/results)\n"
+               "  -h, --help           this text\n");
 }
 
-/* longitudinal problem: the lateral families at their smallest (they stay at rest) */
-static hd_scenario frozen_scenario(int N)
+static double max_err(const double *e)
 {
+    double m = 0;
+    for (int c = 0; c < BL_NCH; c++) m = fmax(m, e[c]);
+    return m;
+}
+
+static void errors(const bl_series *a, const bl_series *ref, double t0, double t1, double *e)
+{
+    for (int c = 0; c < BL_NCH; c++) e[c] = bl_rel_l2(a, ref, c, t0, t1);
+}
+
+static void print_errors(const char *label, const double *e)
+{
+    printf("  %-44s", label);
+    for (int c = 0; c < BL_NCH; c++) printf(" %9.4f", 100 * e[c]);
+    printf("\n");
+}
+
+static void json_errors(cJSON *o, const double *e)
+{
+    cJSON *x = cJSON_AddObjectToObject(o, "rel_l2");
+    for (int c = 0; c < BL_NCH; c++) cJSON_AddNumberToObject(x, bl_channel[c], e[c]);
+}
+
+static void head(void)
+{
+    printf("  %-44s", "");
+    for (int c = 0; c < BL_NCH; c++) printf(" %9s", bl_channel[c]);
+    printf("   (relative L2, %%)\n");
+}
+
+static void add_row(cJSON *rows, const row *r)
+{
+    cJSON *o = bench_json_row(rows);
+    cJSON_AddStringToObject(o, "method", r->method);
+    if (r->method[0] == 'a') cJSON_AddNumberToObject(o, "N_u", r->N_u), cJSON_AddNumberToObject(o, "N_y", r->N_y);
+    else cJSON_AddNumberToObject(o, "dx_m", r->dx);
+    cJSON_AddNumberToObject(o, "h_s", r->h);
+    cJSON_AddNumberToObject(o, "cpu_s", r->cpu);
+    cJSON_AddNumberToObject(o, "wall_s", r->wall);
+    json_errors(o, r->err);
+    cJSON_AddNumberToObject(o, "max_rel_l2", r->max);
+    if (r->ingredient) cJSON_AddBoolToObject(o, "reference_ingredient", 1);
+}
+
+static void print_row(const row *r)
+{
+    char what[48];
+    if (r->method[0] == 'a') snprintf(what, sizeof what, "N_u %2d N_y %2d", r->N_u, r->N_y);
+    else snprintf(what, sizeof what, "dx %.3g m", r->dx);
+    printf("  %-14s %-15s %9.3g %8.2f %8.2f", r->method, what, r->h, r->cpu, r->wall);
+    for (int c = 0; c < BL_NCH; c++) printf(" %9.4f", 100 * r->err[c]);
+    printf(" %9.4f%s\n", 100 * r->max, r->ingredient ? "  (*)" : "");
+}
+
+int main(int argc, char **argv)
+{
+    static const struct option opts[] = {{"set", required_argument, NULL, 's'}, {"quick", no_argument, NULL, 'q'},
+                                         {"json-dir", required_argument, NULL, 'j'}, {"help", no_argument, NULL, 'h'},
+                                         {NULL, 0, NULL, 0}};
+    const char *sets[128], *json_dir = NULL;
+    int n_sets = 0, quick = 0, c;
+    while ((c = getopt_long(argc, argv, "s:qj:h", opts, NULL)) != -1) {
+        if (c == 's' && n_sets < 128) sets[n_sets++] = optarg;
+        else if (c == 'q') quick = 1;
+        else if (c == 'j') json_dir = optarg;
+        else if (c == 'h') return usage(stdout), 0;
+        else return usage(stderr), 2;
+    }
+    if (argc - optind > 1) return fprintf(stderr, "bench_lumped: expected at most one scenario file\n"), 2;
     hd_scenario sc;
     hd_scenario_default(&sc);
-    sc.N_u = N;
-    sc.N_y = 1;
-    sc.runout_u = sc.runout_y = 0;
-    sc.c_u = sc.c_y = sc.c_c = sc.c_p = 0;
-    return sc;
-}
-
-/* assumed modes: U_C1 samples into u; returns wall time */
-static double run_modes(int N, double step, double *u)
-{
-    hd_scenario sc = frozen_scenario(N);
-    hd_hoist *h = malloc(sizeof *h);
     hd_error err;
-    if (hd_hoist_build(h, &sc, 1, &err) != HD_OK) exit(1);
-    h->frozen = 1;
-    hd_model model = h->model; /* same model, kinematics with the step force */
-    forced f = {h, h->body[HD_B_UC1]};
-    hd_model_set_kinematics(&model, forced_kinematics, &f);
-    hd_integrator it;
-    hd_integrator_params p;
-    hd_run_integrator_params(h, &p);
-    int sub = (int)lround(DT_OUT / step), d = hd_model_body_dof(&model, f.body);
-    double t0 = hd_wall_time();
-    if (hd_integrator_init(&it, &model, &p, &err) || hd_integrator_start(&it, 0, NULL, NULL, &err)) exit(1);
-    for (int k = 0; k < SAMPLES; k++) {
-        for (int j = 0; j < sub; j++)
-            if (hd_integrator_advance(&it, DT_OUT / sub, &err)) exit(1);
-        u[k] = it.q[d];
+    if (optind < argc && hd_scenario_load_file(&sc, argv[optind], &err) != HD_OK)
+        return fprintf(stderr, "bench_lumped: %s\n", err.msg), 2;
+    for (int k = 0; k < n_sets; k++)
+        if (hd_scenario_set(&sc, sets[k], &err) != HD_OK) return fprintf(stderr, "bench_lumped: %s\n", err.msg), 2;
+    if (hd_scenario_validate(&sc, &err) != HD_OK) return fprintf(stderr, "bench_lumped: %s\n", err.msg), 2;
+    if (openblas_set_num_threads) openblas_set_num_threads(1);   /* CPU time of one core */
+
+    cJSON *doc = bench_json_new("bench_lumped", "assumed modes (hoistdyn) against explicit lumped masses, "
+                                                "whole trip with lateral motion; docs/benchmarks.md");
+    cJSON *cfg = cJSON_AddObjectToObject(doc, "settings");
+    cJSON_AddBoolToObject(cfg, "quick", quick);
+    char *scj = hd_scenario_to_json(&sc);
+    if (scj) cJSON_AddItemToObject(cfg, "scenario", cJSON_Parse(scj)), free(scj);
+    lumped_opts lo;
+    lumped_default_opts(&lo);
+    printf("bench_lumped (hoistdyn %s): assumed modes against lumped masses, CPU time of one core per run\n", HD_VERSION);
+    cJSON *m = cJSON_GetObjectItemCaseSensitive(doc, "machine");
+    if (m)
+        printf("  machine: %s, %d CPUs, %s; commit %s\n\n", cJSON_GetObjectItem(m, "cpu")->valuestring,
+               (int)cJSON_GetObjectItem(m, "cpus_online")->valuedouble, cJSON_GetObjectItem(m, "kernel")->valuestring,
+               cJSON_GetObjectItem(m, "commit") ? cJSON_GetObjectItem(m, "commit")->valuestring : "unknown");
+
+    /* ---- 1a. the frozen loop ---- */
+    const double T_fz = quick ? 5 : 10, F_U = 1e4, F_Y = 1e3;
+    const am_cfg fz_ref = quick ? (am_cfg){16, 32, 5e-4} : (am_cfg){24, 48, 2.5e-4};
+    bl_series ref, s;
+    fprintf(stderr, "frozen loop ...\n");
+    bl_run_modes_frozen(&sc, fz_ref.N_u, fz_ref.N_y, fz_ref.h, T_fz, F_U, F_Y, &ref);
+    printf("1a. Frozen loop (lengths of t = 0, no drum motion), %.0f kN up and %.0f kN lateral on C1 from rest, "
+           "%.0f s;\n    against assumed modes N_u = %d, N_y = %d, h = %.3g s\n",
+           F_U / 1e3, F_Y / 1e3, T_fz, fz_ref.N_u, fz_ref.N_y, fz_ref.h);
+    head();
+    cJSON *rows = bench_json_table(doc, "validation_frozen", "frozen loop, constant forces on C1 from rest; "
+                                                             "relative L2 against the assumed modes");
+    const double fz_dx[3] = {1, 0.5, 0.5};
+    for (int k = 0; k < 3; k++) {
+        lumped_opts o = lo;
+        o.dx = fz_dx[k], o.frozen = 1, o.f_u_c1 = F_U, o.f_y_c1 = F_Y, o.t_end = T_fz;
+        o.law = k == 2 ? LUMPED_LAW_EXACT : LUMPED_LAW_MODEL;
+        bl_run_lumped(&sc, &o, &s);
+        double e[BL_NCH];
+        errors(&s, &ref, 0, T_fz, e);
+        char label[64];
+        snprintf(label, sizeof label, "lumped, %s law, dx = %.2g m", k == 2 ? "exact" : "model", o.dx);
+        print_errors(label, e);
+        cJSON *o_ = bench_json_row(rows);
+        cJSON_AddStringToObject(o_, "law", k == 2 ? "exact" : "model");
+        cJSON_AddNumberToObject(o_, "dx_m", o.dx);
+        json_errors(o_, e);
+        bl_free(&s);
     }
-    double wall = hd_wall_time() - t0;
-    hd_integrator_free(&it);
-    hd_hoist_free(h);
-    free(h);
-    return wall;
-}
+    bl_free(&ref);
 
-/* lumped masses: segments of about dx metres per section, central differences */
-static double run_lumped(double dx, double *u, double *h_used)
-{
-    hd_scenario sc = frozen_scenario(8);
-    const double rho = hd_scenario_rho_section(&sc), EA = hd_scenario_EA_section(&sc), r = sc.r_p;
-    const double len[4] = {853, 30, 853, 30};
-    int n[4], off[4], nn = 0;
-    double d[4];
-    for (int s = 0; s < 4; s++) {
-        n[s] = (int)ceil(len[s] / dx);
-        d[s] = len[s] / n[s];
-        off[s] = nn;
-        nn += n[s] + 1; /* all nodes, ends included (ends are slaved to the bodies) */
-    }
-    double *x = calloc((size_t)nn, sizeof(double)), *v = calloc((size_t)nn, sizeof(double));
-    double *f = calloc((size_t)nn, sizeof(double)), *m = calloc((size_t)nn, sizeof(double));
-    double B[4] = {0}, Bv[4] = {0}, Bm[4] = {sc.m_c1, sc.m_c2, sc.m_p, hd_scenario_J_p(&sc)}; /* U1 U2 Up Th */
-    for (int s = 0; s < 4; s++)
-        for (int j = 1; j < n[s]; j++) m[off[s] + j] = rho * d[s];
-    /* the end nodes' half masses go to the bodies they follow */
-    Bm[0] += rho * (d[0] + d[1]) / 2, Bm[1] += rho * (d[3] + d[2]) / 2;
-    /* at the pulley the tangent points move by U_p -/+ r Theta: their masses couple the two */
-    const double mL = rho * d[1] / 2, mR = rho * d[2] / 2;
-    const double Mpp = Bm[2] + mL + mR, Mpt = r * (mR - mL), Mtt = Bm[3] + r * r * (mL + mR);
-    const double det = Mpp * Mtt - Mpt * Mpt;
-    double c = sqrt(EA / rho), dmin = fmin(fmin(d[0], d[1]), fmin(d[2], d[3]));
-    double h = 0.9 * dmin / c; /* below the central-difference limit 2 / omega_max = dx / c */
-    int sub = (int)ceil(DT_OUT / h);
-    h = DT_OUT / sub;
-    *h_used = h;
-    double t0 = hd_wall_time();
-    for (int k = 0; k < SAMPLES; k++) {
-        for (int j = 0; j < sub; j++) {
-            /* ends follow the bodies (section 1, 4 point down from the drum) */
-            x[off[0]] = 0, x[off[0] + n[0]] = -B[0];
-            x[off[3]] = 0, x[off[3] + n[3]] = -B[1];
-            x[off[1]] = B[2] - r * B[3], x[off[1] + n[1]] = B[0];
-            x[off[2]] = B[2] + r * B[3], x[off[2] + n[2]] = B[1];
-            double N_end[4][2];
-            for (int s = 0; s < 4; s++) {
-                const double kseg = EA / d[s];
-                double *xs = x + off[s], *fs = f + off[s];
-                for (int i = 0; i <= n[s]; i++) fs[i] = 0;
-                for (int i = 0; i < n[s]; i++) {
-                    double N = kseg * (xs[i + 1] - xs[i]);
-                    fs[i] += N, fs[i + 1] -= N;
-                }
-                N_end[s][0] = fs[0], N_end[s][1] = fs[n[s]];
-            }
-            double FB[4] = {F_STEP - N_end[0][1] + N_end[1][1], -N_end[3][1] + N_end[2][1],
-                            N_end[1][0] + N_end[2][0], r * (N_end[2][0] - N_end[1][0])};
-            /* leapfrog (central differences): velocities at half steps, the first a half kick */
-            double kick = (k == 0 && j == 0) ? 0.5 * h : h;
-            for (int s = 0; s < 4; s++)
-                for (int i = off[s] + 1; i < off[s] + n[s]; i++) {
-                    v[i] += kick * f[i] / m[i];
-                    x[i] += h * v[i];
-                }
-            double acc[4] = {FB[0] / Bm[0], FB[1] / Bm[1], (Mtt * FB[2] - Mpt * FB[3]) / det,
-                             (Mpp * FB[3] - Mpt * FB[2]) / det};
-            for (int b = 0; b < 4; b++) {
-                Bv[b] += kick * acc[b];
-                B[b] += h * Bv[b];
-            }
-        }
-        u[k] = B[0];
-    }
-    double wall = hd_wall_time() - t0;
-    free(x), free(v), free(f), free(m);
-    return wall;
-}
+    /* ---- 2. the reference ---- */
+    const double t_end = quick ? 20 : 0;
+    const am_cfg ref_fine = quick ? (am_cfg){24, 48, 5e-4} : (am_cfg){32, 64, 5e-4};
+    bl_series am_f, am_c;
+    fprintf(stderr, "reference: assumed modes N_u = %d, N_y = %d at h = %g and %g s ...\n", ref_fine.N_u, ref_fine.N_y,
+            ref_fine.h, 2 * ref_fine.h);
+    bl_run_modes(&sc, ref_fine.N_u, ref_fine.N_y, ref_fine.h, t_end, &am_f);
+    bl_run_modes(&sc, ref_fine.N_u, ref_fine.N_y, 2 * ref_fine.h, t_end, &am_c);
+    bl_richardson(&am_f, &am_c, 2, 2, &ref);
+    const double T = (ref.n - 1) * ref.dt;
+    printf("\n2. Reference: assumed modes N_u = %d, N_y = %d, Richardson-extrapolated from h = %.3g and %.3g s "
+           "(order 2),\n   %.2f s of trip, %d samples at %g Hz\n",
+           ref_fine.N_u, ref_fine.N_y, ref_fine.h, 2 * ref_fine.h, T, ref.n, 1 / ref.dt);
+    head();
+    cJSON *rrows = bench_json_table(doc, "reference_check", "distances to the reference, whole trip");
+    double e[BL_NCH];
+    errors(&am_f, &ref, 0, T, e);
+    print_errors("assumed modes at the finer h (its h error)", e);
+    cJSON *o_ = bench_json_row(rrows);
+    cJSON_AddStringToObject(o_, "what", "assumed modes at the finer step");
+    json_errors(o_, e);
 
-static double rel_l2(const double *a, const double *ref)
-{
-    double num = 0, den = 0;
-    for (int k = 0; k < SAMPLES; k++) num += (a[k] - ref[k]) * (a[k] - ref[k]), den += ref[k] * ref[k];
-    return sqrt(num / den);
-}
-
-static int cmp(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-typedef struct {
-    const char *method;
-    double param, h, err, wall;
-} result;
-
-int main(void)
-{
-    static double ref[SAMPLES], u[SAMPLES];
-    run_modes(24, 5e-5, ref);
-    static const int Ns[] = {2, 4, 8};
-    static const double steps[] = {8e-3, 4e-3, 2e-3, 1e-3};
-    static const double dxs[] = {40, 20, 10, 5, 2.5};
-    result res[32];
+    /* lumped runs: coarse to fine; the two finest extrapolated as the cross-check */
+    static const double dx_full[] = {4, 2, 1, 0.5, 0.25}, dx_quick[] = {4, 2, 1};
+    const double *dxs = quick ? dx_quick : dx_full;
+    int n_dx = quick ? 3 : 5;
+    row res[64];
     int nr = 0;
-    printf("hoistdyn %s: assumed modes (implicit) against lumped masses (explicit), frozen loop at t = 0,\n"
-           "step force 10 kN on C1, U_C1 over 10 s; error = relative L2 against N_u = 24, h = 0.05 ms; wall = median of 3\n\n",
-           HD_VERSION);
-    printf("  %-34s %12s %12s %10s\n", "run", "h [s]", "error [%]", "wall [s]");
-    for (size_t i = 0; i < sizeof Ns / sizeof *Ns; i++)
-        for (size_t j = 0; j < sizeof steps / sizeof *steps; j++) {
-            double w[3];
-            for (int r = 0; r < 3; r++) w[r] = run_modes(Ns[i], steps[j], u);
-            qsort(w, 3, sizeof *w, cmp);
-            res[nr] = (result){"assumed modes, N_u =", Ns[i], steps[j], rel_l2(u, ref), w[1]};
-            printf("  %-20s %-13.0f %12.3g %12.5f %10.4f\n", res[nr].method, res[nr].param, res[nr].h, 100 * res[nr].err,
-                   res[nr].wall);
-            nr++;
-        }
-    double finest = 0;
-    for (size_t i = 0; i < sizeof dxs / sizeof *dxs; i++) {
-        double w[3], h = 0;
-        for (int r = 0; r < 3; r++) w[r] = run_lumped(dxs[i], u, &h);
-        qsort(w, 3, sizeof *w, cmp);
-        res[nr] = (result){"lumped masses, dx [m] =", dxs[i], h, rel_l2(u, ref), w[1]};
-        finest = res[nr].err;
-        printf("  %-23s %-10.1f %12.3g %12.5f %10.4f\n", res[nr].method, res[nr].param, res[nr].h, 100 * res[nr].err,
-               res[nr].wall);
-        nr++;
+    bl_series prev = {0}, last = {0};
+    for (int k = 0; k < n_dx; k++) {
+        lumped_opts o = lo;
+        o.dx = dxs[k], o.t_end = t_end;
+        fprintf(stderr, "lumped masses dx = %g m ...\n", o.dx);
+        bl_run_lumped(&sc, &o, &s);
+        row *r = &res[nr++];
+        memset(r, 0, sizeof *r);
+        snprintf(r->method, sizeof r->method, "lumped masses");
+        r->dx = o.dx, r->h = s.h, r->cpu = s.cpu_s, r->wall = s.wall_s;
+        errors(&s, &ref, 0, T, r->err);
+        r->max = max_err(r->err);
+        bl_free(&prev);
+        prev = last, last = s;
     }
-    printf("\n  the finest lumped run (dx = %.1f m) differs from the reference by %.4f %%: both converge to the same\n"
-           "  continuum solution\n\n",
-           dxs[sizeof dxs / sizeof *dxs - 1], 100 * finest);
+    bl_series lrich;
+    bl_richardson(&last, &prev, 2, 2, &lrich);
+    errors(&lrich, &ref, 0, T, e);
+    char label[96];
+    snprintf(label, sizeof label, "lumped, Richardson of dx = %.3g and %.3g m", dxs[n_dx - 1], dxs[n_dx - 2]);
+    print_errors(label, e);
+    o_ = bench_json_row(rrows);
+    cJSON_AddStringToObject(o_, "what", label);
+    json_errors(o_, e);
+    errors(&last, &lrich, 0, T, e);
+    snprintf(label, sizeof label, "lumped dx = %.3g m against that extrapolation", dxs[n_dx - 1]);
+    print_errors(label, e);
+    o_ = bench_json_row(rrows);
+    cJSON_AddStringToObject(o_, "what", label);
+    json_errors(o_, e);
+
+    /* ---- 1b. the first seconds of the trip, and the string law ---- */
+    const double T_start = quick ? 10 : 18;
+    printf("\n1b. First %.0f s of the trip, against the reference\n", T_start);
+    head();
+    cJSON *srows = bench_json_table(doc, "validation_trip_start", "first seconds of the trip, relative L2 against the reference");
+    errors(&last, &ref, 0, T_start, e);
+    snprintf(label, sizeof label, "lumped, model law, dx = %.3g m", dxs[n_dx - 1]);
+    print_errors(label, e);
+    o_ = bench_json_row(srows);
+    cJSON_AddStringToObject(o_, "what", label);
+    cJSON_AddNumberToObject(o_, "t_end_s", T_start);
+    json_errors(o_, e);
+    {
+        lumped_opts o = lo;
+        o.dx = quick ? 1 : 0.5, o.t_end = t_end, o.law = LUMPED_LAW_EXACT;
+        fprintf(stderr, "lumped masses, exact law, dx = %g m ...\n", o.dx);
+        bl_series ex;
+        bl_run_lumped(&sc, &o, &ex);
+        for (int w = 0; w < 2; w++) {
+            double t1 = w ? T : T_start;
+            errors(&ex, &ref, 0, t1, e);
+            snprintf(label, sizeof label, "lumped, exact law, dx = %.3g m, %s", o.dx, w ? "whole trip" : "same window");
+            print_errors(label, e);
+            o_ = bench_json_row(srows);
+            cJSON_AddStringToObject(o_, "what", label);
+            cJSON_AddNumberToObject(o_, "t_end_s", t1);
+            json_errors(o_, e);
+        }
+        bl_free(&ex);
+    }
+    bl_free(&prev), bl_free(&last), bl_free(&lrich);
+
+    /* ---- 3. work-precision ---- */
+    static const am_cfg am_full[] = {{8, 8, 2e-3}, {8, 8, 1e-3}, {16, 16, 2e-3}, {16, 32, 2e-3}, {16, 32, 1e-3},
+                                     {24, 48, 1e-3}, {24, 48, 5e-4}};
+    static const am_cfg am_quick[] = {{8, 8, 2e-3}, {16, 32, 1e-3}};
+    const am_cfg *am = quick ? am_quick : am_full;
+    int n_am = quick ? 2 : (int)(sizeof am_full / sizeof *am_full);
+    for (int k = 0; k < n_am + 2; k++) {
+        row *r = &res[nr++];
+        memset(r, 0, sizeof *r);
+        snprintf(r->method, sizeof r->method, "assumed modes");
+        const bl_series *x = NULL;
+        if (k < n_am) {
+            fprintf(stderr, "assumed modes N_u = %d, N_y = %d, h = %g s ...\n", am[k].N_u, am[k].N_y, am[k].h);
+            bl_run_modes(&sc, am[k].N_u, am[k].N_y, am[k].h, t_end, &s);
+            x = &s;
+            r->N_u = am[k].N_u, r->N_y = am[k].N_y;
+        } else {
+            x = k == n_am ? &am_c : &am_f;
+            r->N_u = ref_fine.N_u, r->N_y = ref_fine.N_y, r->ingredient = 1;
+        }
+        r->h = x->h, r->cpu = x->cpu_s, r->wall = x->wall_s;
+        errors(x, &ref, 0, T, r->err);
+        r->max = max_err(r->err);
+        if (k < n_am) bl_free(&s);
+    }
+    bl_free(&am_f), bl_free(&am_c), bl_free(&ref);
+    printf("\n3. Work-precision over %.2f s of trip: relative L2 against the reference, CPU time of the time loop\n"
+           "   (one core; lumped: step at %.2f of its stability limit dx / sqrt(EA / rho))\n",
+           T, lo.cfl);
+    printf("  %-14s %-15s %9s %8s %8s", "method", "resolution", "h [s]", "CPU [s]", "wall [s]");
+    for (int k = 0; k < BL_NCH; k++) printf(" %9s", bl_channel[k]);
+    printf(" %9s\n", "max [%]");
+    cJSON *wrows = bench_json_table(doc, "work_precision", "relative L2 of each channel against the reference over "
+                                                           "the trip, CPU seconds of one run");
+    for (int k = 0; k < nr; k++) print_row(&res[k]), add_row(wrows, &res[k]);
+    printf("  (*) part of the reference: its error is the extrapolation's own estimate\n\n");
+
+    /* cheapest run of each method below the targets, on all five channels and without C1_Y */
+    cJSON *trows = bench_json_table(doc, "targets", "cheapest run of each method whose largest channel error is below "
+                                                    "the target (all five channels, and without C1_Y)");
     const double targets[2] = {0.01, 0.001};
-    for (int t = 0; t < 2; t++) {
-        int best_m = -1, best_l = -1;
-        for (int k = 0; k < nr; k++) {
-            if (res[k].err > targets[t]) continue;
-            int lumped = res[k].method[0] == 'l';
-            int *b = lumped ? &best_l : &best_m;
-            if (*b < 0 || res[k].wall < res[*b].wall) *b = k;
+    for (int set = 0; set < 2; set++)
+        for (int t = 0; t < 2; t++) {
+            printf("  %s, error below %.1f %%:", set ? "without C1_Y" : "all five channels", 100 * targets[t]);
+            cJSON *o = bench_json_row(trows);
+            cJSON_AddNumberToObject(o, "target", targets[t]);
+            cJSON_AddStringToObject(o, "channels", set ? "without C1_Y" : "all five");
+            for (int meth = 0; meth < 2; meth++) {
+                int best = -1;
+                for (int k = 0; k < nr; k++) {
+                    if ((res[k].method[0] == 'l') != meth || res[k].ingredient) continue;
+                    double mx = 0;
+                    for (int ch = 0; ch < BL_NCH; ch++)
+                        if (!(set && ch == BL_C1_Y)) mx = fmax(mx, res[k].err[ch]);
+                    if (mx <= targets[t] && (best < 0 || res[k].cpu < res[best].cpu)) best = k;
+                }
+                const char *name = meth ? "lumped" : "assumed modes";
+                if (best < 0) {
+                    printf("  %s: none of the runs;", name);
+                    continue;
+                }
+                const row *r = &res[best];
+                if (meth) printf("  %s dx = %.3g m: %.2f s CPU;", name, r->dx, r->cpu);
+                else printf("  %s N_u = %d, N_y = %d, h = %.3g s: %.2f s CPU;", name, r->N_u, r->N_y, r->h, r->cpu);
+                cJSON *b = cJSON_AddObjectToObject(o, meth ? "lumped" : "assumed_modes");
+                if (meth) cJSON_AddNumberToObject(b, "dx_m", r->dx);
+                else cJSON_AddNumberToObject(b, "N_u", r->N_u), cJSON_AddNumberToObject(b, "N_y", r->N_y);
+                cJSON_AddNumberToObject(b, "h_s", r->h);
+                cJSON_AddNumberToObject(b, "cpu_s", r->cpu);
+            }
+            printf("\n");
         }
-        printf("  error below %.1f %%: ", 100 * targets[t]);
-        if (best_m >= 0) printf("assumed modes N_u = %.0f, h = %.3g s: %.4f s", res[best_m].param, res[best_m].h, res[best_m].wall);
-        else printf("assumed modes: none");
-        if (best_l >= 0) printf("; lumped dx = %.1f m: %.4f s", res[best_l].param, res[best_l].wall);
-        else printf("; lumped: none of the runs");
-        if (best_m >= 0 && best_l >= 0)
-            printf(" (assumed modes / lumped wall time: %.2f)", res[best_m].wall / res[best_l].wall);
-        printf("\n");
-    }
-    return 0;
+    int bad = bench_json_write(doc, json_dir);
+    cJSON_Delete(doc);
+    return bad ? 1 : 0;
 }

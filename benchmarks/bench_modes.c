@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "bench_json.h"
 #include "hd_modes_track.h"
 #include "hd_run.h"
 
@@ -101,8 +102,12 @@ int main(int argc, char **argv)
     printf("bench_modes: medians of %d runs; BLAS threads: %s\n\n", repeat,
            threads ? "the library's default" : openblas_set_num_threads ? "1 (OpenBLAS)" : "not OpenBLAS, unchanged");
 
+    cJSON *doc = bench_json_new("bench_modes", "natural frequencies along the trip against one trip simulation, medians");
+    cJSON_AddNumberToObject(doc, "repeat", repeat);
     hd_hoist *h = build(8, 0);
     double trip = time_trip(h, repeat < 3 ? repeat : 3);
+    cJSON_AddNumberToObject(doc, "trip_wall_s_N8", trip);
+    cJSON *rows = bench_json_table(doc, "along_vs_samples", "tensioned, N = 8, 6 + 6 families, 3 harmonics");
     printf("one trip simulation, tensioned, default N = 8 (n_q = %d): %.3f s wall\n\n", h->model.n_q, trip);
     printf("modes along the trip, tensioned, N = 8, 6 + 6 families, 3 harmonics\n");
     printf("%8s %10s %10s %8s %12s %12s %10s\n", "samples", "wall_s", "analyses", "kept", "ms/analysis", "crossings",
@@ -113,6 +118,14 @@ int main(int argc, char **argv)
         double w = time_along(h, samples[i], repeat, &tr);
         printf("%8d %10.4f %10ld %8d %12.3f %12d %9.1f%%\n", samples[i], w, tr.n_analyses, tr.n_points,
                1e3 * w / tr.n_analyses, tr.n_cross, 100 * w / trip);
+        cJSON *r = bench_json_row(rows);
+        cJSON_AddNumberToObject(r, "samples", samples[i]);
+        cJSON_AddNumberToObject(r, "wall_s", w);
+        cJSON_AddNumberToObject(r, "analyses", (double)tr.n_analyses);
+        cJSON_AddNumberToObject(r, "kept", tr.n_points);
+        cJSON_AddNumberToObject(r, "ms_per_analysis", 1e3 * w / tr.n_analyses);
+        cJSON_AddNumberToObject(r, "crossings", tr.n_cross);
+        cJSON_AddNumberToObject(r, "fraction_of_trip", w / trip);
         hd_track_free(&tr);
     }
     hd_hoist_free(h);
@@ -120,6 +133,7 @@ int main(int argc, char **argv)
 
     printf("\nmodes along the trip with 200 samples versus model size\n");
     printf("%10s %4s %6s %10s %10s %12s\n", "variant", "N", "n_q", "wall_s", "analyses", "ms/analysis");
+    rows = bench_json_table(doc, "along_vs_size", "200 samples");
     for (int trad = 0; trad < 2; trad++)
         for (int N = 4; N <= 16; N *= 2) {
             hd_hoist *hn = build(N, trad);
@@ -127,9 +141,18 @@ int main(int argc, char **argv)
             double w = time_along(hn, 200, repeat, &tr);
             printf("%10s %4d %6d %10.4f %10ld %12.3f\n", trad ? "tradition." : "tensioned", N, hn->model.n_q, w,
                    tr.n_analyses, 1e3 * w / tr.n_analyses);
+            cJSON *r = bench_json_row(rows);
+            cJSON_AddStringToObject(r, "variant", trad ? "traditional" : "tensioned");
+            cJSON_AddNumberToObject(r, "N", N);
+            cJSON_AddNumberToObject(r, "n_q", hn->model.n_q);
+            cJSON_AddNumberToObject(r, "wall_s", w);
+            cJSON_AddNumberToObject(r, "analyses", (double)tr.n_analyses);
+            cJSON_AddNumberToObject(r, "ms_per_analysis", 1e3 * w / tr.n_analyses);
             hd_track_free(&tr);
             hd_hoist_free(hn);
             free(hn);
         }
-    return 0;
+    int bad = bench_json_write(doc, NULL);
+    cJSON_Delete(doc);
+    return bad ? 1 : 0;
 }
