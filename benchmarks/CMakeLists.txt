@@ -24,3 +24,9 @@ add_executable(lumped_trip lumped/lumped_main.c)
 target_link_libraries(lumped_trip hoistdyn_lumped)
 add_executable(bench_lumped bench_lumped.c bench_lumped_runs.c)
 target_link_libraries(bench_lumped hoistdyn_lumped hoistdyn_core bench_json)
+
+# The lumped-mass code checked against hoistdyn (benchmarks/lumped/lumped_check.c).
+add_executable(lumped_check lumped/lumped_check.c bench_lumped_runs.c)
+target_link_libraries(lumped_check hoistdyn_lumped hoistdyn_core)
+target_include_directories(lumped_check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME lumped_check COMMAND lumped_check)

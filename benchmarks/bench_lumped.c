@@ -3,10 +3,11 @@
  * the full moving trip with lateral motion, at equal accuracy (docs/benchmarks.md).
  *
  *  1. validation on the loop frozen at t = 0 (constant forces on C1 from rest, axial and
- *     lateral) and on the first seconds of the trip;
- *  2. the reference: hoistdyn at the finest resolution, Richardson-extrapolated in h, checked
- *     against the Richardson-extrapolated finest lumped runs;
- *  3. work-precision: relative L2 error of each channel over the whole trip against CPU time,
+ *     lateral);
+ *  2. the reference: hoistdyn at its finest resolution (N_u = 32, N_y = 64, h = 0.25 ms),
+ *     checked against the Richardson-extrapolated finest lumped runs;
+ *  3. validation on the first seconds of the trip, and the exact string law against the model's;
+ *  4. work-precision: relative L2 error of each channel over the whole trip against CPU time,
  *     several (N_u, N_y, h) for the assumed modes and several dx (step at the stability
  *     limit) for the lumped masses; the cheapest run of each below 1 % and 0.1 %.
  * Tables on stdout, and as JSON in benchmarks/results/bench_lumped.json. A program, not a test.
@@ -33,7 +34,6 @@ typedef struct {
     int N_u, N_y;          /* assumed modes */
     double dx;             /* lumped masses */
     double h, cpu, wall, err[BL_NCH], max;
-    int ingredient;        /* part of the reference: its error is the extrapolation's estimate */
 } row;
 
 static void usage(FILE *f)
@@ -89,7 +89,6 @@ static void add_row(cJSON *rows, const row *r)
     cJSON_AddNumberToObject(o, "wall_s", r->wall);
     json_errors(o, r->err);
     cJSON_AddNumberToObject(o, "max_rel_l2", r->max);
-    if (r->ingredient) cJSON_AddBoolToObject(o, "reference_ingredient", 1);
 }
 
 static void print_row(const row *r)
@@ -99,7 +98,7 @@ static void print_row(const row *r)
     else snprintf(what, sizeof what, "dx %.3g m", r->dx);
     printf("  %-14s %-15s %9.3g %8.2f %8.2f", r->method, what, r->h, r->cpu, r->wall);
     for (int c = 0; c < BL_NCH; c++) printf(" %9.4f", 100 * r->err[c]);
-    printf(" %9.4f%s\n", 100 * r->max, r->ingredient ? "  (*)" : "");
+    printf(" %9.4f\n", 100 * r->max);
 }
 
 int main(int argc, char **argv)
@@ -142,13 +141,13 @@ int main(int argc, char **argv)
                (int)cJSON_GetObjectItem(m, "cpus_online")->valuedouble, cJSON_GetObjectItem(m, "kernel")->valuestring,
                cJSON_GetObjectItem(m, "commit") ? cJSON_GetObjectItem(m, "commit")->valuestring : "unknown");
 
-    /* ---- 1a. the frozen loop ---- */
+    /* ---- 1. the frozen loop ---- */
     const double T_fz = quick ? 5 : 10, F_U = 1e4, F_Y = 1e3;
     const am_cfg fz_ref = quick ? (am_cfg){16, 32, 5e-4} : (am_cfg){24, 48, 2.5e-4};
     bl_series ref, s;
     fprintf(stderr, "frozen loop ...\n");
     bl_run_modes_frozen(&sc, fz_ref.N_u, fz_ref.N_y, fz_ref.h, T_fz, F_U, F_Y, &ref);
-    printf("1a. Frozen loop (lengths of t = 0, no drum motion), %.0f kN up and %.0f kN lateral on C1 from rest, "
+    printf("1. Frozen loop (lengths of t = 0, no drum motion), %.0f kN up and %.0f kN lateral on C1 from rest, "
            "%.0f s;\n    against assumed modes N_u = %d, N_y = %d, h = %.3g s\n",
            F_U / 1e3, F_Y / 1e3, T_fz, fz_ref.N_u, fz_ref.N_y, fz_ref.h);
     head();
@@ -175,25 +174,24 @@ int main(int argc, char **argv)
 
     /* ---- 2. the reference ---- */
     const double t_end = quick ? 20 : 0;
-    const am_cfg ref_fine = quick ? (am_cfg){24, 48, 5e-4} : (am_cfg){32, 64, 5e-4};
-    bl_series am_f, am_c;
-    fprintf(stderr, "reference: assumed modes N_u = %d, N_y = %d at h = %g and %g s ...\n", ref_fine.N_u, ref_fine.N_y,
-            ref_fine.h, 2 * ref_fine.h);
-    bl_run_modes(&sc, ref_fine.N_u, ref_fine.N_y, ref_fine.h, t_end, &am_f);
-    bl_run_modes(&sc, ref_fine.N_u, ref_fine.N_y, 2 * ref_fine.h, t_end, &am_c);
-    bl_richardson(&am_f, &am_c, 2, 2, &ref);
+    const am_cfg ref_cfg = quick ? (am_cfg){24, 48, 5e-4} : (am_cfg){32, 64, 2.5e-4};
+    fprintf(stderr, "reference: assumed modes N_u = %d, N_y = %d, h = %g s ...\n", ref_cfg.N_u, ref_cfg.N_y, ref_cfg.h);
+    bl_run_modes(&sc, ref_cfg.N_u, ref_cfg.N_y, ref_cfg.h, t_end, &ref);
     const double T = (ref.n - 1) * ref.dt;
-    printf("\n2. Reference: assumed modes N_u = %d, N_y = %d, Richardson-extrapolated from h = %.3g and %.3g s "
-           "(order 2),\n   %.2f s of trip, %d samples at %g Hz\n",
-           ref_fine.N_u, ref_fine.N_y, ref_fine.h, 2 * ref_fine.h, T, ref.n, 1 / ref.dt);
+    printf("\n2. Reference: assumed modes N_u = %d, N_y = %d, h = %.3g s (%.1f s CPU), %.2f s of trip, %d samples at "
+           "%g Hz;\n   its own error: the finest lumped runs extrapolated (Richardson, order 2) and the assumed modes "
+           "at 2 h (table 4)\n",
+           ref_cfg.N_u, ref_cfg.N_y, ref_cfg.h, ref.cpu_s, T, ref.n, 1 / ref.dt);
     head();
     cJSON *rrows = bench_json_table(doc, "reference_check", "distances to the reference, whole trip");
+    cJSON *rinfo = cJSON_AddObjectToObject(cfg, "reference");
+    cJSON_AddNumberToObject(rinfo, "N_u", ref_cfg.N_u);
+    cJSON_AddNumberToObject(rinfo, "N_y", ref_cfg.N_y);
+    cJSON_AddNumberToObject(rinfo, "h_s", ref_cfg.h);
+    cJSON_AddNumberToObject(rinfo, "cpu_s", ref.cpu_s);
+    cJSON_AddNumberToObject(rinfo, "t_end_s", T);
     double e[BL_NCH];
-    errors(&am_f, &ref, 0, T, e);
-    print_errors("assumed modes at the finer h (its h error)", e);
-    cJSON *o_ = bench_json_row(rrows);
-    cJSON_AddStringToObject(o_, "what", "assumed modes at the finer step");
-    json_errors(o_, e);
+    cJSON *o_;
 
     /* lumped runs: coarse to fine; the two finest extrapolated as the cross-check */
     static const double dx_full[] = {4, 2, 1, 0.5, 0.25}, dx_quick[] = {4, 2, 1};
@@ -232,13 +230,14 @@ int main(int argc, char **argv)
     cJSON_AddStringToObject(o_, "what", label);
     json_errors(o_, e);
 
-    /* ---- 1b. the first seconds of the trip, and the string law ---- */
+    /* ---- 3. the first seconds of the trip, and the string law ---- */
     const double T_start = quick ? 10 : 18;
-    printf("\n1b. First %.0f s of the trip, against the reference\n", T_start);
+    printf("\n3. First %.0f s of the trip against the reference, and the string law (exact: lateral tension T / (1 + eps))\n",
+           T_start);
     head();
     cJSON *srows = bench_json_table(doc, "validation_trip_start", "first seconds of the trip, relative L2 against the reference");
-    errors(&last, &ref, 0, T_start, e);
-    snprintf(label, sizeof label, "lumped, model law, dx = %.3g m", dxs[n_dx - 1]);
+    errors(&prev, &ref, 0, T_start, e);
+    snprintf(label, sizeof label, "lumped, model law, dx = %.3g m", dxs[n_dx - 2]);
     print_errors(label, e);
     o_ = bench_json_row(srows);
     cJSON_AddStringToObject(o_, "what", label);
@@ -246,14 +245,15 @@ int main(int argc, char **argv)
     json_errors(o_, e);
     {
         lumped_opts o = lo;
-        o.dx = quick ? 1 : 0.5, o.t_end = t_end, o.law = LUMPED_LAW_EXACT;
+        o.dx = dxs[n_dx - 2], o.t_end = t_end, o.law = LUMPED_LAW_EXACT;
         fprintf(stderr, "lumped masses, exact law, dx = %g m ...\n", o.dx);
         bl_series ex;
         bl_run_lumped(&sc, &o, &ex);
-        for (int w = 0; w < 2; w++) {
+        for (int w = 0; w < 3; w++) {
             double t1 = w ? T : T_start;
-            errors(&ex, &ref, 0, t1, e);
-            snprintf(label, sizeof label, "lumped, exact law, dx = %.3g m, %s", o.dx, w ? "whole trip" : "same window");
+            errors(&ex, w == 2 ? &prev : &ref, 0, t1, e);
+            snprintf(label, sizeof label, "lumped, exact law, dx = %.3g m, %s", o.dx,
+                     w == 0 ? "same window" : w == 1 ? "whole trip" : "whole trip vs model law");
             print_errors(label, e);
             o_ = bench_json_row(srows);
             cJSON_AddStringToObject(o_, "what", label);
@@ -264,33 +264,27 @@ int main(int argc, char **argv)
     }
     bl_free(&prev), bl_free(&last), bl_free(&lrich);
 
-    /* ---- 3. work-precision ---- */
-    static const am_cfg am_full[] = {{8, 8, 2e-3}, {8, 8, 1e-3}, {16, 16, 2e-3}, {16, 32, 2e-3}, {16, 32, 1e-3},
-                                     {24, 48, 1e-3}, {24, 48, 5e-4}};
+    /* ---- 4. work-precision ---- */
+    static const am_cfg am_full[] = {{8, 8, 2e-3},   {8, 8, 1e-3},   {16, 16, 2e-3}, {16, 16, 1e-3},
+                                     {16, 32, 2e-3}, {16, 32, 1e-3}, {16, 32, 5e-4}, {24, 48, 1e-3},
+                                     {24, 48, 5e-4}, {32, 64, 5e-4}};
     static const am_cfg am_quick[] = {{8, 8, 2e-3}, {16, 32, 1e-3}};
     const am_cfg *am = quick ? am_quick : am_full;
     int n_am = quick ? 2 : (int)(sizeof am_full / sizeof *am_full);
-    for (int k = 0; k < n_am + 2; k++) {
+    for (int k = 0; k < n_am; k++) {
         row *r = &res[nr++];
         memset(r, 0, sizeof *r);
         snprintf(r->method, sizeof r->method, "assumed modes");
-        const bl_series *x = NULL;
-        if (k < n_am) {
-            fprintf(stderr, "assumed modes N_u = %d, N_y = %d, h = %g s ...\n", am[k].N_u, am[k].N_y, am[k].h);
-            bl_run_modes(&sc, am[k].N_u, am[k].N_y, am[k].h, t_end, &s);
-            x = &s;
-            r->N_u = am[k].N_u, r->N_y = am[k].N_y;
-        } else {
-            x = k == n_am ? &am_c : &am_f;
-            r->N_u = ref_fine.N_u, r->N_y = ref_fine.N_y, r->ingredient = 1;
-        }
-        r->h = x->h, r->cpu = x->cpu_s, r->wall = x->wall_s;
-        errors(x, &ref, 0, T, r->err);
+        fprintf(stderr, "assumed modes N_u = %d, N_y = %d, h = %g s ...\n", am[k].N_u, am[k].N_y, am[k].h);
+        bl_run_modes(&sc, am[k].N_u, am[k].N_y, am[k].h, t_end, &s);
+        r->N_u = am[k].N_u, r->N_y = am[k].N_y;
+        r->h = s.h, r->cpu = s.cpu_s, r->wall = s.wall_s;
+        errors(&s, &ref, 0, T, r->err);
         r->max = max_err(r->err);
-        if (k < n_am) bl_free(&s);
+        bl_free(&s);
     }
-    bl_free(&am_f), bl_free(&am_c), bl_free(&ref);
-    printf("\n3. Work-precision over %.2f s of trip: relative L2 against the reference, CPU time of the time loop\n"
+    bl_free(&ref);
+    printf("\n4. Work-precision over %.2f s of trip: relative L2 against the reference, CPU time of the time loop\n"
            "   (one core; lumped: step at %.2f of its stability limit dx / sqrt(EA / rho))\n",
            T, lo.cfl);
     printf("  %-14s %-15s %9s %8s %8s", "method", "resolution", "h [s]", "CPU [s]", "wall [s]");
@@ -299,7 +293,7 @@ int main(int argc, char **argv)
     cJSON *wrows = bench_json_table(doc, "work_precision", "relative L2 of each channel against the reference over "
                                                            "the trip, CPU seconds of one run");
     for (int k = 0; k < nr; k++) print_row(&res[k]), add_row(wrows, &res[k]);
-    printf("  (*) part of the reference: its error is the extrapolation's own estimate\n\n");
+    printf("\n");
 
     /* cheapest run of each method below the targets, on all five channels and without C1_Y */
     cJSON *trows = bench_json_table(doc, "targets", "cheapest run of each method whose largest channel error is below "
@@ -314,7 +308,7 @@ int main(int argc, char **argv)
             for (int meth = 0; meth < 2; meth++) {
                 int best = -1;
                 for (int k = 0; k < nr; k++) {
-                    if ((res[k].method[0] == 'l') != meth || res[k].ingredient) continue;
+                    if ((res[k].method[0] == 'l') != meth) continue;
                     double mx = 0;
                     for (int ch = 0; ch < BL_NCH; ch++)
                         if (!(set && ch == BL_C1_Y)) mx = fmax(mx, res[k].err[ch]);
