@@ -9,7 +9,8 @@
  *  3. validation on the first seconds of the trip, and the exact string law against the model's;
  *  4. work-precision: relative L2 error of each channel over the whole trip against CPU time,
  *     several (N_u, N_y, h) for the assumed modes and several dx (step at the stability
- *     limit) for the lumped masses; the cheapest run of each below 1 % and 0.1 %.
+ *     limit) for the lumped masses; the cheapest run of each below 1 % and 0.1 % on the
+ *     channels the reference resolves at that level.
  * Tables on stdout, and as JSON in benchmarks/results/bench_lumped.json. A program, not a test.
  *
  *   bench_lumped [SCENARIO.json] [--set KEY=VALUE ...] [--quick] [--json-dir DIR] [--help] */
@@ -216,7 +217,9 @@ int main(int argc, char **argv)
     }
     bl_series lrich;
     bl_richardson(&last, &prev, 2, 2, &lrich);
-    errors(&lrich, &ref, 0, T, e);
+    double ref_unc[BL_NCH];   /* how far the reference may be off, per channel */
+    errors(&lrich, &ref, 0, T, ref_unc);
+    memcpy(e, ref_unc, sizeof e);
     char label[96];
     snprintf(label, sizeof label, "lumped, Richardson of dx = %.3g and %.3g m", dxs[n_dx - 1], dxs[n_dx - 2]);
     print_errors(label, e);
@@ -265,9 +268,10 @@ int main(int argc, char **argv)
     bl_free(&prev), bl_free(&last), bl_free(&lrich);
 
     /* ---- 4. work-precision ---- */
-    static const am_cfg am_full[] = {{8, 8, 2e-3},   {8, 8, 1e-3},   {16, 16, 2e-3}, {16, 16, 1e-3},
-                                     {16, 32, 2e-3}, {16, 32, 1e-3}, {16, 32, 5e-4}, {24, 48, 1e-3},
-                                     {24, 48, 5e-4}, {32, 64, 5e-4}};
+    /* the axial channels' error is set by h, the lateral ones' by N_y: small N_u with large N_y too */
+    static const am_cfg am_full[] = {{8, 8, 2e-3},  {8, 8, 1e-3},   {16, 16, 1e-3},  {16, 32, 2e-3},
+                                     {16, 32, 1e-3}, {8, 32, 1e-3},  {8, 48, 1e-3},   {8, 48, 5e-4},
+                                     {24, 48, 1e-3}, {24, 48, 5e-4}, {8, 64, 5e-4},   {32, 64, 5e-4}};
     static const am_cfg am_quick[] = {{8, 8, 2e-3}, {16, 32, 1e-3}};
     const am_cfg *am = quick ? am_quick : am_full;
     int n_am = quick ? 2 : (int)(sizeof am_full / sizeof *am_full);
@@ -295,41 +299,53 @@ int main(int argc, char **argv)
     for (int k = 0; k < nr; k++) print_row(&res[k]), add_row(wrows, &res[k]);
     printf("\n");
 
-    /* cheapest run of each method below the targets, on all five channels and without C1_Y */
-    cJSON *trows = bench_json_table(doc, "targets", "cheapest run of each method whose largest channel error is below "
-                                                    "the target (all five channels, and without C1_Y)");
+    /* cheapest run of each method below the targets, on the channels the reference resolves at
+     * that level: where the reference and the extrapolated lumped runs differ by more than half
+     * the target, neither method's error can be told apart from the reference's */
+    cJSON *trows = bench_json_table(doc, "targets", "cheapest run of each method whose largest error over the channels "
+                                                    "the reference resolves (its uncertainty below half the target) is "
+                                                    "below the target");
     const double targets[2] = {0.01, 0.001};
-    for (int set = 0; set < 2; set++)
-        for (int t = 0; t < 2; t++) {
-            printf("  %s, error below %.1f %%:", set ? "without C1_Y" : "all five channels", 100 * targets[t]);
-            cJSON *o = bench_json_row(trows);
-            cJSON_AddNumberToObject(o, "target", targets[t]);
-            cJSON_AddStringToObject(o, "channels", set ? "without C1_Y" : "all five");
-            for (int meth = 0; meth < 2; meth++) {
-                int best = -1;
-                for (int k = 0; k < nr; k++) {
-                    if ((res[k].method[0] == 'l') != meth) continue;
-                    double mx = 0;
-                    for (int ch = 0; ch < BL_NCH; ch++)
-                        if (!(set && ch == BL_C1_Y)) mx = fmax(mx, res[k].err[ch]);
-                    if (mx <= targets[t] && (best < 0 || res[k].cpu < res[best].cpu)) best = k;
-                }
-                const char *name = meth ? "lumped" : "assumed modes";
-                if (best < 0) {
-                    printf("  %s: none of the runs;", name);
-                    continue;
-                }
-                const row *r = &res[best];
-                if (meth) printf("  %s dx = %.3g m: %.2f s CPU;", name, r->dx, r->cpu);
-                else printf("  %s N_u = %d, N_y = %d, h = %.3g s: %.2f s CPU;", name, r->N_u, r->N_y, r->h, r->cpu);
-                cJSON *b = cJSON_AddObjectToObject(o, meth ? "lumped" : "assumed_modes");
-                if (meth) cJSON_AddNumberToObject(b, "dx_m", r->dx);
-                else cJSON_AddNumberToObject(b, "N_u", r->N_u), cJSON_AddNumberToObject(b, "N_y", r->N_y);
-                cJSON_AddNumberToObject(b, "h_s", r->h);
-                cJSON_AddNumberToObject(b, "cpu_s", r->cpu);
+    for (int t = 0; t < 2; t++) {
+        cJSON *o = bench_json_row(trows), *used = cJSON_AddArrayToObject(o, "channels");
+        cJSON_AddNumberToObject(o, "target", targets[t]);
+        printf("  error below %.1f %% on", 100 * targets[t]);
+        for (int ch = 0; ch < BL_NCH; ch++)
+            if (ref_unc[ch] <= 0.5 * targets[t]) printf(" %s", bl_channel[ch]), cJSON_AddItemToArray(used, cJSON_CreateString(bl_channel[ch]));
+        for (int ch = 0; ch < BL_NCH; ch++)
+            if (ref_unc[ch] > 0.5 * targets[t]) printf(" (not %s: reference uncertain by %.2f %%)", bl_channel[ch], 100 * ref_unc[ch]);
+        printf(":\n");
+        double cpu[2] = {NAN, NAN};
+        for (int meth = 0; meth < 2; meth++) {
+            int best = -1;
+            for (int k = 0; k < nr; k++) {
+                if ((res[k].method[0] == 'l') != meth) continue;
+                double mx = 0;
+                for (int ch = 0; ch < BL_NCH; ch++)
+                    if (ref_unc[ch] <= 0.5 * targets[t]) mx = fmax(mx, res[k].err[ch]);
+                if (mx <= targets[t] && (best < 0 || res[k].cpu < res[best].cpu)) best = k;
             }
-            printf("\n");
+            const char *name = meth ? "lumped masses" : "assumed modes";
+            if (best < 0) {
+                printf("    %-14s none of the runs\n", name);
+                continue;
+            }
+            const row *r = &res[best];
+            cpu[meth] = r->cpu;
+            if (meth) printf("    %-14s dx = %.3g m, h = %.3g s: %.2f s CPU\n", name, r->dx, r->h, r->cpu);
+            else printf("    %-14s N_u = %d, N_y = %d, h = %.3g s: %.2f s CPU\n", name, r->N_u, r->N_y, r->h, r->cpu);
+            cJSON *b = cJSON_AddObjectToObject(o, meth ? "lumped" : "assumed_modes");
+            if (meth) cJSON_AddNumberToObject(b, "dx_m", r->dx);
+            else cJSON_AddNumberToObject(b, "N_u", r->N_u), cJSON_AddNumberToObject(b, "N_y", r->N_y);
+            cJSON_AddNumberToObject(b, "h_s", r->h);
+            cJSON_AddNumberToObject(b, "cpu_s", r->cpu);
+            cJSON_AddNumberToObject(b, "max_rel_l2", r->max);
         }
+        if (isfinite(cpu[0]) && isfinite(cpu[1])) {
+            printf("    CPU time lumped / assumed modes: %.2f\n", cpu[1] / cpu[0]);
+            cJSON_AddNumberToObject(o, "cpu_ratio_lumped_over_modes", cpu[1] / cpu[0]);
+        }
+    }
     int bad = bench_json_write(doc, json_dir);
     cJSON_Delete(doc);
     return bad ? 1 : 0;
