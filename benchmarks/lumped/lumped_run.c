@@ -71,6 +71,17 @@ static void set_ends(lm_loop *m)
     }
 }
 
+/* Uniform nodes 1..K-1 of one family: v += kick (force / m - a0 - damp v), x += h v. The
+ * restrict parameters (GCC honours them on parameters) let the loop vectorise. */
+static void kick_drift(int K, double *restrict x, double *restrict v, const double *restrict F, double im, double a0,
+                       double damp, double kick, double h)
+{
+    for (int k = 1; k < K; k++) {
+        v[k] += kick * ((F[k - 1] - F[k]) * im - a0 - damp * v[k]);
+        x[k] += h * v[k];
+    }
+}
+
 /* Moving nodes of one section: accelerations, kick, drift. Per node the mass is rho times
  * its share of length, so the damping per unit length enters as c / rho. */
 static void advance_nodes(const lm_loop *m, lm_sec *s, double h, double kick)
@@ -80,12 +91,8 @@ static void advance_nodes(const lm_loop *m, lm_sec *s, double h, double kick)
     const int K = s->K;
     double *u = s->u, *y = s->y, *vu = s->vu, *vy = s->vy;
     const double *N = s->N, *S = s->S;
-    for (int k = 1; k < K; k++) {
-        vu[k] += kick * ((N[k - 1] - N[k]) * im - a - du * vu[k]);
-        vy[k] += kick * ((S[k - 1] - S[k]) * im - dy * vy[k]);
-        u[k] += h * vu[k];
-        y[k] += h * vy[k];
-    }
+    kick_drift(K, u, vu, N, im, a, du, kick, h);
+    kick_drift(K, y, vy, S, im, 0, dy, kick, h);
     /* Node K stands for the material from the middle of its end segment on; that middle
      * moves at v / 2, so material crosses it at rate rho v / 2 carrying the velocity there
      * (the mean of the end's material velocity w and node K's): a thrust rho v (w - v_K) / 4
