@@ -30,3 +30,6 @@ add_executable(lumped_check lumped/lumped_check.c bench_lumped_runs.c)
 target_link_libraries(lumped_check hoistdyn_lumped hoistdyn_core)
 target_include_directories(lumped_check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME lumped_check COMMAND lumped_check)
+
+add_executable(bench_convergence bench_convergence.c)
+target_link_libraries(bench_convergence hoistdyn_core)
