@@ -2,9 +2,13 @@
  * frozen configuration (lengths and tensions of one instant, v = a = 0).
  *
  * About the static state the longitudinal and the lateral motion decouple exactly (the
- * coupling terms are quadratic), so each family is solved on its own: the constraints are
- * eliminated with an orthonormal null-space basis Z of G (QR of G^T), and
- * (Z^T K Z) x = omega^2 (Z^T M Z) x is the LAPACK generalized symmetric problem (dsygv). */
+ * coupling terms are quadratic), and within a field the coordinates fall into independent
+ * components (laterally the two sides of the hoist share nothing). Each component is solved
+ * on its own: the constraints are eliminated with an orthonormal null-space basis Z of G (QR
+ * of G^T, once per model: G is constant), and (Z^T K Z) x = omega^2 (Z^T M Z) x is the
+ * symmetric-definite problem, solved by Cholesky reduction and MRRR (LAPACK dsyevr). The
+ * frozen M and K are built here from the constant Galerkin integrals of each section
+ * (hd_galerkin, docs/model.md): M = rho l A, K = (EA / l) D (u) or (T0 D + T1 D1) / l (y). */
 #ifndef HD_MODES_H
 #define HD_MODES_H
 
@@ -17,38 +21,41 @@ typedef struct {
     int n_q;
 } hd_modes;
 
-/* Computes the modes at frame fr (its v and a are ignored). want_shapes: also the shapes. */
+/* All modes of both fields at frame fr (its v and a are ignored). want_shapes: also the
+ * shapes. One call of the workspace solver below per field. */
 hd_status hd_modes_compute(const hd_model *m, const hd_frame *fr, int want_shapes, hd_modes *out,
                            hd_error *err);
 void hd_modes_free(hd_modes *md);
 
-/* y = M x with the symmetric mass matrix hd_modes_compute uses at frame fr (the section
- * blocks and the body masses; M does not depend on v and a). sm must hold
- * hd_assemble_linear(m, fr, sm). x and y are full coordinate vectors (n_q). */
-void hd_modes_mass_times(const hd_model *m, const hd_frame *fr, const hd_step_matrices *sm,
-                         const double *x, double *y);
+/* y = M x with the symmetric mass matrix of the modal analysis at frame fr (the section
+ * blocks rho l A and the body masses; M does not depend on v and a). x and y are full
+ * coordinate vectors (n_q). */
+void hd_modes_mass_times(const hd_model *m, const hd_frame *fr, const double *x, double *y);
 
-/* Mass-weighted modal assurance criterion of two shapes, (a'Mb)^2 / ((a'Ma)(b'Mb)), in
- * [0, 1]: 1 for the same shape (any scale or sign), 0 for M-orthogonal ones; 0 when either
- * is zero. work holds 2 n_q doubles. */
-double hd_modes_mac(const hd_model *m, const hd_frame *fr, const hd_step_matrices *sm,
-                    const double *a, const double *b, double *work);
+/* The highest frequency [Hz] the model's resolution carries in field F at frame fr: below
+ * it every mode is within 1 % of the converged frequency. A mode of frequency f puts
+ * 2 f tau half-waves on a section whose waves take tau = int dx / c to travel its length
+ * (c = sqrt(EA / rho) for u, sqrt(T / rho) for y); the assumed modes carry it while that
+ * count stays below HD_MODES_CARRY_RATIO times the section's trigonometric functions
+ * (calibrated against lumped-mass finite elements of the hoist's strings for N = 8 to 48,
+ * docs/modes.md). The minimum over the field's sections; 0 for the paper's basis without
+ * the end-slope functions, whose frequencies converge only like 1 / N. */
+#define HD_MODES_CARRY_TOL 0.01
+#define HD_MODES_CARRY_RATIO 0.55
+double hd_modes_carried_frequency(const hd_model *m, const hd_frame *fr, hd_field F);
 
-/* Repeated analyses of one model (along the trip): the null-space bases of the constraints,
- * which do not change with time, are computed once, the projections use BLAS and only the
- * lowest modes are extracted (MRRR, LAPACK dsyevr). The results agree with hd_modes_compute to
- * round-off. */
+/* Repeated analyses of one model (along the trip): the components and their null-space
+ * bases are computed once, the projections use BLAS. */
 typedef struct hd_modes_ws hd_modes_ws;
 
 hd_status hd_modes_ws_create(const hd_model *m, hd_modes_ws **ws, hd_error *err);
 void hd_modes_ws_free(hd_modes_ws *ws);
 
-/* The lowest n_want modes of one field (all when n_want exceeds them) with their shapes, at
- * frame fr frozen (v and a ignored), into out (out->n of the other field is 0; free with
- * hd_modes_free). If frozen is not NULL it receives the frozen frame; until the next call
- * hd_modes_ws_matrices(ws) holds that frame's matrices (for hd_modes_mass_times). */
-hd_status hd_modes_ws_solve(hd_modes_ws *ws, const hd_frame *fr, hd_field field, int n_want,
+/* The lowest modes of one field with their shapes at frame fr frozen (v and a ignored), into
+ * out (out->n of the other field is 0; free with hd_modes_free): all with f <= f_cap [Hz],
+ * and at least the lowest n_want (all the field has when n_want exceeds them). If frozen is
+ * not NULL it receives the frozen frame. */
+hd_status hd_modes_ws_solve(hd_modes_ws *ws, const hd_frame *fr, hd_field field, int n_want, double f_cap,
                             hd_modes *out, hd_frame *frozen, hd_error *err);
-const hd_step_matrices *hd_modes_ws_matrices(const hd_modes_ws *ws);
 
 #endif

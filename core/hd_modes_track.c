@@ -29,6 +29,7 @@
 #define CLUSTER_TOL 1e-7    /* relative: closer eigenvalues form one degenerate eigenspace */
 #define ZONE 3.0            /* the uncoupled curves are used within ZONE widths (gap / rate) of t* */
 #define STEPS_PER_TRIP 150  /* default longest march step: trip time / this */
+#define CAP 1.25            /* candidates: every mode up to this times the highest branch */
 
 typedef struct {
     hd_veering pub;
@@ -43,8 +44,8 @@ typedef struct {
     const hd_hoist *h;
     const hd_model *m;
     hd_modes_ws *ws;
-    int F, nq, nt, nc;      /* field; coordinates; tracked branches; candidate modes per analysis */
-    hd_step_matrices sm;    /* the matrices of the last analysis, for the MAC */
+    int F, nq, nt, nc;      /* field; coordinates; tracked branches; candidate modes per analysis
+                               (at least nc, and all up to CAP times the highest branch) */
     /* the current branches: shapes (nt x nq, M-normalised) and frequencies at time t */
     double t, *shape, *f;
     /* scratch */
@@ -155,29 +156,29 @@ static void cluster(const double *f, int m, int j, int *j0, int *j1)
     *j0 = a, *j1 = b;
 }
 
-/* A frozen analysis at t: the lowest tk->nc modes of the field with shapes; tk->sm then
- * holds that frame's matrices and *fr the frozen frame. */
+/* A frozen analysis at t: the candidate modes of the field with shapes, *fr the frozen
+ * frame. */
 static hd_status analyse(tracker *tk, double t, hd_modes *md, hd_frame *fr, hd_error *err)
 {
     hd_frame full;
     tk->m->kinematics(tk->m->kin_ctx, t, &full);
     tk->n_analyses++;
-    hd_status st = hd_modes_ws_solve(tk->ws, &full, (hd_field)tk->F, tk->nc, md, fr, err);
-    if (st == HD_OK) hd_assemble_linear(tk->m, fr, &tk->sm);
-    return st;
+    double fmax = 0;
+    for (int k = 0; k < tk->nt; k++) fmax = fmax > tk->f[k] ? fmax : tk->f[k];
+    return hd_modes_ws_solve(tk->ws, &full, (hd_field)tk->F, tk->nc, CAP * fmax, md, fr, err);
 }
 
-/* Matches the current branches to the modes md (frame fr, tk->sm assembled for it):
+/* Matches the current branches to the modes md (frame fr):
  * tk->col[k] gets branch k's mode. Returns the smallest MAC of a match, -1 when out of
  * memory. The MAC with a degenerate cluster is that with the whole eigenspace. */
 static double match(tracker *tk, const hd_modes *md, const hd_frame *fr)
 {
     int nt = tk->nt, mm = md->n[tk->F], nq = tk->nq;
     const double *S = md->shape[tk->F], *fm = md->f[tk->F];
-    for (int j = 0; j < mm; j++) hd_modes_mass_times(tk->m, fr, &tk->sm, S + (size_t)j * nq, tk->Mx + (size_t)j * nq);
+    for (int j = 0; j < mm; j++) hd_modes_mass_times(tk->m, fr, S + (size_t)j * nq, tk->Mx + (size_t)j * nq);
     for (int k = 0; k < nt; k++) {
         const double *p = tk->shape + (size_t)k * nq;
-        hd_modes_mass_times(tk->m, fr, &tk->sm, p, tk->tmp);
+        hd_modes_mass_times(tk->m, fr, p, tk->tmp);
         double pp = dot(p, tk->tmp, nq);
         for (int j = 0; j < mm; j++) {
             double c = dot(p, tk->Mx + (size_t)j * nq, nq), ss = dot(S + (size_t)j * nq, tk->Mx + (size_t)j * nq, nq);
@@ -216,14 +217,14 @@ static void accept(tracker *tk, const hd_modes *md, const hd_frame *fr)
         memcpy(x, S + (size_t)j * nq, (size_t)nq * sizeof(double));
         if (j1 - j0 > 1) {
             const double *p = tk->shape + (size_t)k * nq;
-            hd_modes_mass_times(tk->m, fr, &tk->sm, p, tk->tmp);
+            hd_modes_mass_times(tk->m, fr, p, tk->tmp);
             double *y = tk->Mx;  /* scratch: the projection */
             memset(y, 0, (size_t)nq * sizeof(double));
             for (int c = j0; c < j1; c++) {
                 double a = dot(S + (size_t)c * nq, tk->tmp, nq);
                 for (int i = 0; i < nq; i++) y[i] += a * S[(size_t)c * nq + i];
             }
-            hd_modes_mass_times(tk->m, fr, &tk->sm, y, tk->tmp);
+            hd_modes_mass_times(tk->m, fr, y, tk->tmp);
             double nn = dot(y, tk->tmp, nq);
             if (nn > 0)
                 for (int i = 0; i < nq; i++) x[i] = y[i] / sqrt(nn);
@@ -263,7 +264,6 @@ static hd_status step_to(tracker *tk, double t, int depth, int out, hd_error *er
     if (st != HD_OK) return st;
     double worst;
     for (;;) {
-        hd_assemble_linear(tk->m, &fr, &tk->sm);  /* a refinement below reassembled it */
         worst = match(tk, &md, &fr);
         if (worst < 0) {
             hd_modes_free(&md);
@@ -327,7 +327,7 @@ static int cmp_veer_pub(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-/* Appends a veering of branches a < b (NULL when out of memory: tk->vr is then NULL). */
+/* Appends a veering of branches a (the lower one before it) and b (NULL when out of memory: tk->vr is then NULL). */
 static veer *add_veer(tracker *tk, int a, int b, double t, double gap, double rate, int in_branches)
 {
     veer *nv = realloc(tk->vr, (size_t)(tk->nv + 1) * sizeof(veer));
@@ -369,6 +369,15 @@ static hd_status find_veerings(tracker *tk, int diabatic, hd_error *err)
             if (g1 > 0 && g2 < 0) { /* the branches cross between r and r + 1 */
                 veer *v = add_veer(tk, a, b, tk->rt[r] + g1 / (g1 - g2) * (tk->rt[r + 1] - tk->rt[r]), 0,
                                    (g1 - g2) / (tk->rt[r + 1] - tk->rt[r]), 1);
+                if (!v) goto oom;
+                continue;
+            }
+            if (g1 == 0 && g0 != 0 && g2 != 0 && (g0 > 0) != (g2 > 0)) {
+                /* exactly degenerate at r (independent parts, e.g. the two sides of the
+                 * traditional hoist at mid-trip): they cross there */
+                int lo = g0 > 0 ? a : b, hi = a ^ b ^ lo;
+                veer *v = add_veer(tk, lo, hi, tk->rt[r], 0,
+                                   fabs(g2 - g0) / (tk->rt[r + 1] - tk->rt[r - 1]), 1);
                 if (!v) goto oom;
                 continue;
             }
@@ -560,7 +569,6 @@ static hd_status find_crossings(tracker *tk, int n, int harmonics, double tol, h
 
 static void tracker_free(tracker *tk)
 {
-    hd_step_matrices_free(&tk->sm, tk->m);
     free(tk->shape), free(tk->f), free(tk->col), free(tk->rf), free(tk->rperm), free(tk->FR);
     free(tk->Mx), free(tk->mac), free(tk->newS), free(tk->tmp);
     free(tk->rt), free(tk->rout), free(tk->vr);
@@ -589,7 +597,6 @@ static hd_status tracker_init(tracker *tk, const hd_hoist *h, hd_modes_ws *ws, i
     memset(tk, 0, sizeof *tk);
     tk->h = h, tk->m = &h->model, tk->ws = ws, tk->F = F, tk->nq = h->model.n_q, tk->min_mac = 1;
     tk->nc = tk->nq;
-    if (hd_step_matrices_alloc(&tk->sm, tk->m) != HD_OK) return hd_error_set(err, HD_ESYSTEM, "out of memory");
     hd_modes md;
     hd_frame fr;
     hd_status st = analyse(tk, 0.0, &md, &fr, err);

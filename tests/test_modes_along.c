@@ -32,7 +32,7 @@ static void longitudinal(const hd_hoist *h, hd_modes_ws *ws)
         hd_modes a, b;
         hd_error err;
         if (hd_modes_compute(&h->model, &fr, 0, &a, &err) != HD_OK ||
-            hd_modes_ws_solve(ws, &fr, HD_FIELD_U, 4, &b, NULL, &err) != HD_OK) {
+            hd_modes_ws_solve(ws, &fr, HD_FIELD_U, 4, 0, &b, NULL, &err) != HD_OK) {
             CHECK(0, "modal analysis at l1 = %g m: %s", l1s[p], err.msg);
             return;
         }
