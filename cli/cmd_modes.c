@@ -26,7 +26,7 @@ extern void openblas_set_num_threads(int n) __attribute__((weak));
 typedef struct {
     scenario_args sa;
     double at;
-    int at_given, count, along, shapes, samples, harmonics, diabatic, n_vmax, tuned;
+    int at_given, count, count_given, along, shapes, samples, harmonics, diabatic, n_vmax, tuned;
     double vmax[MAX_VMAX];
     const char *csv, *out;
 } modes_args;
@@ -41,7 +41,9 @@ static void usage(FILE *f)
             "(crossings of the drum's excitation f_e = v / (2 pi R_d) and its harmonics with\n"
             "them); mode shapes. docs/modes.md explains the method and the files.\n\n"
             "  -t, --at T             time into the trip in seconds (default 0)\n"
-            "  -n, --count N          modes per family (default 6)\n"
+            "  -n, --count N          modes per field in the table (default 6); with --along the\n"
+            "                         lowest N families at t = 0 instead of every family the\n"
+            "                         excitation and its harmonics reach (the default)\n"
             "  -s, --set KEY=VALUE    override one scenario value\n"
             "      --csv FILE         also write the table at --at as CSV\n"
             "      --along            frequencies along the trip and the resonance map: writes\n"
@@ -124,6 +126,7 @@ static int parse_args(int argc, char **argv, modes_args *a)
             break;
         case 'n':
             if (parse_int("--count", optarg, 1, MAX_COUNT, &a->count)) return EXIT_USAGE;
+            a->count_given = 1;
             break;
         case 's':
             if (scenario_args_add_set(&a->sa, optarg)) return EXIT_USAGE;
@@ -175,13 +178,33 @@ static int parse_args(int argc, char **argv, modes_args *a)
 
 /* ---- the table at one time ------------------------------------------------------------- */
 
+/* "N_u = 8, N_y = 40 per section" or the list when the sections differ (the model's
+ * sections carry their own resolution). */
+static const char *resolution(const hd_hoist *h)
+{
+    static char buf[160];
+    const hd_model *m = &h->model;
+    int same = 1;
+    for (int s = 1; s < m->n_sec; s++)
+        same &= m->sec[s].bu.n_trig == m->sec[0].bu.n_trig && m->sec[s].by.n_trig == m->sec[0].by.n_trig;
+    if (same) {
+        snprintf(buf, sizeof buf, "N_u = %d, N_y = %d per section", m->sec[0].bu.n_trig, m->sec[0].by.n_trig);
+        return buf;
+    }
+    size_t k = 0;
+    for (int s = 0; s < m->n_sec && k < sizeof buf; s++)
+        k += (size_t)snprintf(buf + k, sizeof buf - k, "%s%s N_u = %d, N_y = %d", s ? "; " : "", m->sec[s].name,
+                              m->sec[s].bu.n_trig, m->sec[s].by.n_trig);
+    return buf;
+}
+
 static void print_table(const hd_hoist *h, double at, int n, const hd_modes *md)
 {
     double l[4];
     hd_hoist_lengths(h, at, l);
     printf("# %s system frozen at t = %.3f s: l1 = %.2f, l2 = %.2f, l3 = %.2f, l4 = %.2f m\n",
            h->tensioned ? "tensioned" : "traditional", at, l[0], l[1], l[2], l[3]);
-    printf("# N_u = %d, N_y = %d\n%-6s %14s %14s\n", h->sc.N_u, h->sc.N_y, "mode", "longitudinal_Hz", "lateral_Hz");
+    printf("# %s\n%-6s %14s %14s\n", resolution(h), "mode", "longitudinal_Hz", "lateral_Hz");
     for (int k = 0; k < n; k++) {
         printf("%-6d", k + 1);
         for (int fam = 0; fam < 2; fam++)
@@ -302,6 +325,31 @@ static const char *mode_label(int field, int k)
     return b;
 }
 
+/* The crossings the model cannot carry (hd_modes_carried_frequency): a warning per field
+ * with the least the model carries during the trip and what would be needed. */
+static void warn_resolution(const hd_hoist *h, const hd_track *tr)
+{
+    static const char *what[2] = {"longitudinal", "lateral"};
+    for (int F = 0; F < 2; F++) {
+        int bad = 0, all = 0;
+        double fmax = 0;
+        for (int i = 0; i < tr->n_cross; i++)
+            if (tr->cross[i].field == F) {
+                all++;
+                if (!tr->cross[i].carried) bad++, fmax = fmax > tr->cross[i].f ? fmax : tr->cross[i].f;
+            }
+        if (!bad) continue;
+        double worst = INFINITY;
+        for (int i = 0; i < tr->K; i++) worst = fmin(worst, tr->carried[F][i]);
+        printf("# warning: %d of %d %s crossings (up to %.4f Hz) are beyond the model's resolution (%s): it carries "
+               "%s frequencies within %.0f %% only up to %.4f Hz at the worst time of the trip; those crossings are "
+               "marked carried=no in crossings.csv\n",
+               bad, all, what[F], fmax, resolution(h), what[F], 100 * HD_MODES_CARRY_TOL, worst);
+        fprintf(stderr, "hoistdyn modes: warning: %d %s crossings are beyond the model's resolution (%s), see the "
+                "output\n", bad, what[F], resolution(h));
+    }
+}
+
 static void print_along(const hd_hoist *h, const hd_track *tr, double wall)
 {
     double femax = 0;
@@ -311,13 +359,19 @@ static void print_along(const hd_hoist *h, const hd_track *tr, double wall)
            h->sc.v_max, hd_hoist_trip_time(h), femax, tr->n_analyses, tr->n_points, wall, tr->min_mac);
     if (tr->n_unresolved)
         printf("# warning: %d steps stayed ambiguous at the finest refinement\n", tr->n_unresolved);
+    if (tr->n_unborn)
+        printf("# warning: %d modes entered the tracked window with no room left; families are missing\n", tr->n_unborn);
+    printf("# families followed: %d longitudinal, %d lateral (the excitation reaches %.4f Hz)\n", tr->n[0], tr->n[1],
+           tr->f_top);
+    warn_resolution(h, tr);
     printf("# predicted resonances: h f_e crosses a family (sweep: |d(f - h f_e)/dt|, slow = strong)\n");
-    printf("%9s %8s %5s %2s %9s %11s  %-13s %s\n", "t_s", "l1_m", "mode", "h", "f_Hz", "sweep_Hz/s", "phase",
-           "excitation");
+    printf("%9s %8s %5s %2s %9s %11s  %-13s %-8s %s\n", "t_s", "l1_m", "mode", "h", "f_Hz", "sweep_Hz/s", "phase",
+           "excitation", "carried");
     for (int i = 0; i < tr->n_cross; i++) {
         const hd_crossing *c = &tr->cross[i];
-        printf("%9.3f %8.2f %5s %2d %9.5f %11.5f  %-13s %s\n", c->t, c->l1, mode_label(c->field, c->mode),
-               c->harmonic, c->f, c->sweep, hd_track_phase_name(c->phase), c->rising ? "rising" : "falling");
+        printf("%9.3f %8.2f %5s %2d %9.5f %11.5f  %-13s %-8s %s\n", c->t, c->l1, mode_label(c->field, c->mode),
+               c->harmonic, c->f, c->sweep, hd_track_phase_name(c->phase), c->rising ? "rising" : "falling",
+               c->carried ? "yes" : "no");
     }
     printf("# veerings of the reported families (cross: the families pass through, P_cross > 1/2)\n");
     printf("%9s %8s %9s %10s %11s %8s  %s\n", "t_s", "l1_m", "modes", "gap_Hz", "rate_Hz/s", "P_cross", "families");
@@ -346,14 +400,20 @@ static void print_vmax_summary(const modes_args *a, hd_track *const *tr)
     }
 }
 
-static void write_along_rows(FILE *f, double vmax, const hd_track *tr, int harmonics)
+/* One V_max's rows; ncol[F] family columns (the most any V_max has), empty where a family is
+ * not followed at that time or this V_max has fewer. */
+static void write_along_rows(FILE *f, double vmax, const hd_track *tr, int harmonics, const int ncol[2])
 {
     for (int i = 0; i < tr->K; i++) {
         fprintf(f, "%.9g,%.9g,%.9g,%.9g", vmax, tr->t[i], tr->s[i], tr->l1[i]);
         for (int F = 0; F < 2; F++)
-            for (int k = 0; k < tr->n[F]; k++) fprintf(f, ",%.9g", tr->f[F][(size_t)i * tr->n[F] + k]);
+            for (int k = 0; k < ncol[F]; k++) {
+                double v = k < tr->n[F] ? tr->f[F][(size_t)i * tr->n[F] + k] : NAN;
+                if (isfinite(v)) fprintf(f, ",%.9g", v);
+                else fputc(',', f);
+            }
         for (int hm = 1; hm <= harmonics; hm++) fprintf(f, ",%.9g", hm * tr->fe[i]);
-        fprintf(f, "\n");
+        fprintf(f, ",%.9g,%.9g\n", tr->carried[0][i], tr->carried[1][i]);
     }
 }
 
@@ -368,22 +428,25 @@ static int write_along(const char *dir, const modes_args *a, hd_track *const *tr
         return -1;
     }
     FILE *f = af[0].f;
+    int ncol[2] = {0, 0};
+    for (int v = 0; v < a->n_vmax; v++)
+        for (int F = 0; F < 2; F++) ncol[F] = ncol[F] > tr[v]->n[F] ? ncol[F] : tr[v]->n[F];
     fprintf(f, "vmax_m_s,t_s,s_m,l1_m");
     for (int F = 0; F < 2; F++)
-        for (int k = 0; k < tr[0]->n[F]; k++) fprintf(f, ",%s_Hz", mode_label(F, k));
+        for (int k = 0; k < ncol[F]; k++) fprintf(f, ",%s_Hz", mode_label(F, k));
     for (int hm = 1; hm <= a->harmonics; hm++)
         if (hm == 1) fprintf(f, ",fe_Hz");
         else fprintf(f, ",fe_x%d_Hz", hm);
-    fprintf(f, "\n");
-    fprintf(af[1].f, "vmax_m_s,t_s,l1_m,mode,harmonic,f_Hz,sweep_Hz_s,excitation,phase\n");
+    fprintf(f, ",U_carried_Hz,Y_carried_Hz\n");
+    fprintf(af[1].f, "vmax_m_s,t_s,l1_m,mode,harmonic,f_Hz,sweep_Hz_s,excitation,phase,carried\n");
     fprintf(af[2].f, "vmax_m_s,t_s,l1_m,mode_lo,mode_hi,gap_Hz,rate_Hz_s,p_cross,families\n");
     for (int v = 0; v < a->n_vmax; v++) {
-        write_along_rows(f, a->vmax[v], tr[v], a->harmonics);
+        write_along_rows(f, a->vmax[v], tr[v], a->harmonics, ncol);
         for (int i = 0; i < tr[v]->n_cross; i++) {
             const hd_crossing *c = &tr[v]->cross[i];
-            fprintf(af[1].f, "%.9g,%.9g,%.9g,%s,%d,%.9g,%.9g,%s,%s\n", a->vmax[v], c->t, c->l1,
+            fprintf(af[1].f, "%.9g,%.9g,%.9g,%s,%d,%.9g,%.9g,%s,%s,%s\n", a->vmax[v], c->t, c->l1,
                     mode_label(c->field, c->mode), c->harmonic, c->f, c->sweep, c->rising ? "rising" : "falling",
-                    hd_track_phase_name(c->phase));
+                    hd_track_phase_name(c->phase), c->carried ? "yes" : "no");
         }
         for (int i = 0; i < tr[v]->n_veer; i++) {
             const hd_veering *w = &tr[v]->veer[i];
@@ -449,9 +512,11 @@ static int run_modes(modes_args *a, const hd_scenario *sc, hd_hoist *h)
     if (a->along) {
         hd_track_opts o;
         hd_track_default_opts(&o);
-        o.n[0] = o.n[1] = a->count, o.samples = a->samples, o.harmonics = a->harmonics, o.diabatic = a->diabatic;
-        printf("# hoistdyn modes --along: %s system, N_u = %d, N_y = %d, %d samples, %d + %d families%s\n",
-               h[0].tensioned ? "tensioned" : "traditional", sc[0].N_u, sc[0].N_y, a->samples, a->count, a->count,
+        o.n[0] = o.n[1] = a->count_given ? a->count : 0;
+        o.samples = a->samples, o.harmonics = a->harmonics, o.diabatic = a->diabatic;
+        printf("# hoistdyn modes --along: %s system, %s, %d samples, %s%s\n",
+               h[0].tensioned ? "tensioned" : "traditional", resolution(&h[0]), a->samples,
+               a->count_given ? "the lowest --count families at t = 0" : "every family the excitation reaches",
                a->diabatic ? "" : ", never crossing at veerings");
         for (int v = 0; v < nv && rc == EXIT_OK; v++) {
             tr[v] = calloc(1, sizeof **tr);

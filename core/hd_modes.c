@@ -11,6 +11,8 @@ void dgeqrf_(const int *m, const int *n, double *a, const int *lda, double *tau,
              const int *lwork, int *info);
 void dorgqr_(const int *m, const int *n, const int *k, double *a, const int *lda,
              const double *tau, double *work, const int *lwork, int *info);
+void dormqr_(const char *side, const char *trans, const int *m, const int *n, const int *k, const double *a,
+             const int *lda, const double *tau, double *c, const int *ldc, double *work, const int *lwork, int *info);
 void dpotrf_(const char *uplo, const int *n, double *a, const int *lda, int *info);
 void dsygst_(const int *itype, const char *uplo, const int *n, double *a, const int *lda, const double *b,
              const int *ldb, int *info);
@@ -78,6 +80,33 @@ void hd_modes_mass_times(const hd_model *m, const hd_frame *fr, const double *x,
     }
 }
 
+void hd_modes_mass_times_n(const hd_model *m, const hd_frame *fr, int n, const double *X, double *Y)
+{
+    int nq = m->n_q;
+    const double zero = 0;
+    for (int s = 0; s < m->n_sec; s++) {
+        const hd_section *sc = &m->sec[s];
+        for (int F = 0; F < 2; F++) {
+            const hd_galerkin *g = F ? &sc->gy : &sc->gu;
+            int nb = g->n, o = sc->off + (F ? sc->nu : 0);
+            double mA = sc->rho * fr->sec[s].l;
+            /* A is symmetric (int phi_i phi_j) to round-off: row-major A read as A^T */
+            if (nb > 0)
+                dgemm_("T", "N", &nb, &n, &nb, &mA, g->A, &nb, X + o, &nq, &zero, Y + o, &nq);
+        }
+    }
+    for (int b = 0; b < m->n_body; b++) {
+        int d = hd_model_body_dof(m, b);
+        for (int j = 0; j < n; j++) Y[(size_t)j * nq + d] = fr->body_m[b] * X[(size_t)j * nq + d];
+    }
+}
+
+void hd_modes_gram(int nq, int na, int mm, const double *MG, const double *S, double *C)
+{
+    const double one = 1, zero = 0;
+    dgemm_("T", "N", &mm, &na, &nq, &one, S, &nq, MG, &nq, &zero, C, &mm);
+}
+
 double hd_modes_carried_frequency(const hd_model *m, const hd_frame *fr, hd_field F)
 {
     double fc = INFINITY;
@@ -104,7 +133,8 @@ double hd_modes_carried_frequency(const hd_model *m, const hd_frame *fr, hd_fiel
 typedef struct {
     int field, nf, k;   /* coordinates, and the dimension left after the constraints */
     int *idx;           /* the component's global coordinates */
-    double *Z;          /* nf x k null-space basis (column-major) */
+    int mc;             /* constraints: G^T = Q R with Q = [Q1 Z] orthogonal, Z the null space */
+    double *qr, *tau;   /* Q as mc Householder reflectors (LAPACK dgeqrf, nf x mc) */
     /* results of the last solve */
     int found;
     double *w;          /* k eigenvalues omega^2, ascending */
@@ -117,15 +147,16 @@ struct hd_modes_ws {
     comp c[MAX_COMP];
     int *pos;           /* coordinate -> position in its component */
     int *comp_of;       /* coordinate -> its component */
-    double *Mf, *Kf, *T, *Mr, *Kr, *X, *work, *blk;
+    double *Mf, *Kf, *Mr, *Kr, *X, *work, *blk;
     int *iwork, *isuppz, lwork, liwork;
 };
 
 void hd_modes_ws_free(hd_modes_ws *ws)
 {
     if (!ws) return;
-    for (int i = 0; i < ws->n_comp; i++) free(ws->c[i].idx), free(ws->c[i].Z), free(ws->c[i].w), free(ws->c[i].S);
-    free(ws->pos), free(ws->comp_of), free(ws->Mf), free(ws->Kf), free(ws->T), free(ws->Mr), free(ws->Kr), free(ws->X);
+    for (int i = 0; i < ws->n_comp; i++)
+        free(ws->c[i].idx), free(ws->c[i].qr), free(ws->c[i].tau), free(ws->c[i].w), free(ws->c[i].S);
+    free(ws->pos), free(ws->comp_of), free(ws->Mf), free(ws->Kf), free(ws->Mr), free(ws->Kr), free(ws->X);
     free(ws->work), free(ws->blk), free(ws->iwork), free(ws->isuppz);
     free(ws);
 }
@@ -166,44 +197,38 @@ static int components(const hd_model *m, int *comp_of)
     return n;
 }
 
-/* Z: the last nf - mf columns of the orthogonal factor of the component's G^T. */
+/* The QR factorisation of the component's G^T (kept as reflectors: Z^T A Z and Z x are then
+ * O(mc nf^2) and O(mc nf) by applying them, instead of products with a dense Z). */
 static hd_status comp_basis(hd_modes_ws *ws, int ci, hd_error *err)
 {
     comp *c = &ws->c[ci];
     const hd_model *m = ws->m;
     int nf = c->nf, mf = 0, info = 0, lwork = -1;
-    double *Q = calloc((size_t)nf * nf + 1, sizeof(double)), *tau = calloc((size_t)nf + 1, sizeof(double)), wq;
-    if (!Q || !tau) {
-        free(Q), free(tau);
-        return hd_error_set(err, HD_ESYSTEM, "out of memory in the modal analysis");
-    }
+    c->qr = calloc((size_t)nf * (m->n_con + 1), sizeof(double));
+    c->tau = calloc((size_t)m->n_con + 1, sizeof(double));
+    if (!c->qr || !c->tau) return hd_error_set(err, HD_ESYSTEM, "out of memory in the modal analysis");
     for (int k = 0; k < m->n_con; k++) {
         int t0 = m->con_start[k];
-        if (t0 == m->con_start[k + 1]) continue;
-        if (ws->comp_of[m->con_dof[t0]] != ci) continue;
-        for (int t = t0; t < m->con_start[k + 1]; t++) Q[(size_t)mf * nf + ws->pos[m->con_dof[t]]] = m->con_coef[t];
+        if (t0 == m->con_start[k + 1] || ws->comp_of[m->con_dof[t0]] != ci) continue;
+        for (int t = t0; t < m->con_start[k + 1]; t++) c->qr[(size_t)mf * nf + ws->pos[m->con_dof[t]]] = m->con_coef[t];
         mf++;
     }
     hd_status st = HD_OK;
-    double *work = NULL;
     if (mf > 0) {
-        dgeqrf_(&nf, &mf, Q, &nf, tau, &wq, &lwork, &info);
+        double wq, *work;
+        dgeqrf_(&nf, &mf, c->qr, &nf, c->tau, &wq, &lwork, &info);
         lwork = (int)wq + nf * 64;
         work = malloc((size_t)lwork * sizeof(double));
-        if (work) dgeqrf_(&nf, &mf, Q, &nf, tau, work, &lwork, &info);
-        if (work && info == 0) dorgqr_(&nf, &nf, &mf, Q, &nf, tau, work, &lwork, &info);
+        if (work) dgeqrf_(&nf, &mf, c->qr, &nf, c->tau, work, &lwork, &info);
         if (!work) st = hd_error_set(err, HD_ESYSTEM, "out of memory in the modal analysis");
         else if (info != 0) st = hd_error_set(err, HD_ENUMERIC, "QR of the constraint matrix failed (info %d)", info);
-    } else {
-        for (int i = 0; i < nf; i++) Q[(size_t)i * nf + i] = 1;
+        free(work);
     }
+    c->mc = mf;
     c->k = nf - mf;
-    c->Z = malloc((size_t)nf * c->k * sizeof(double) + 1);
     c->w = malloc((size_t)(c->k + 1) * sizeof(double));
     c->S = malloc((size_t)nf * c->k * sizeof(double) + 1);
-    if (st == HD_OK && (!c->Z || !c->w || !c->S)) st = hd_error_set(err, HD_ESYSTEM, "out of memory in the modal analysis");
-    if (st == HD_OK) memcpy(c->Z, Q + (size_t)mf * nf, (size_t)nf * c->k * sizeof(double));
-    free(Q), free(tau), free(work);
+    if (st == HD_OK && (!c->w || !c->S)) st = hd_error_set(err, HD_ESYSTEM, "out of memory in the modal analysis");
     return st;
 }
 
@@ -245,13 +270,13 @@ hd_status hd_modes_ws_create(const hd_model *m, hd_modes_ws **out, hd_error *err
         for (int s = 0; s < m->n_sec; s++) nb = nb > m->sec[s].nu ? nb : m->sec[s].nu, nb = nb > m->sec[s].ny ? nb : m->sec[s].ny;
         ws->lwork = 64 * ws->nf_max + 64, ws->liwork = 16 * ws->nf_max + 16;
         ws->Mf = malloc(nn * sizeof(double)), ws->Kf = malloc(nn * sizeof(double));
-        ws->T = malloc(nn * sizeof(double)), ws->Mr = malloc(nn * sizeof(double));
+        ws->Mr = malloc(nn * sizeof(double));
         ws->Kr = malloc(nn * sizeof(double)), ws->X = malloc(nn * sizeof(double));
         ws->blk = malloc((2 * (size_t)nb * nb + 1) * sizeof(double));
         ws->work = malloc((size_t)ws->lwork * sizeof(double));
         ws->iwork = malloc((size_t)ws->liwork * sizeof(int));
         ws->isuppz = malloc((size_t)(2 * ws->nf_max + 2) * sizeof(int));
-        if (!ws->Mf || !ws->Kf || !ws->T || !ws->Mr || !ws->Kr || !ws->X || !ws->blk || !ws->work || !ws->iwork ||
+        if (!ws->Mf || !ws->Kf || !ws->Mr || !ws->Kr || !ws->X || !ws->blk || !ws->work || !ws->iwork ||
             !ws->isuppz)
             st = hd_error_set(err, HD_ESYSTEM, "out of memory in the modal analysis");
     }
@@ -265,13 +290,16 @@ done:
     return HD_OK;
 }
 
-/* R = Z^T A Z (k x k) for the component's A (nf x nf), through T = A Z. */
-static void project(hd_modes_ws *ws, const comp *c, const double *A, double *R)
+/* R = Z^T A Z (k x k) for the component's A (nf x nf, overwritten): the trailing block of
+ * Q^T A Q. */
+static void project(hd_modes_ws *ws, const comp *c, double *A, double *R)
 {
-    int nf = c->nf, k = c->k;
-    const double one = 1, zero = 0;
-    dgemm_("N", "N", &nf, &k, &nf, &one, A, &nf, c->Z, &nf, &zero, ws->T, &nf);
-    dgemm_("T", "N", &k, &k, &nf, &one, c->Z, &nf, ws->T, &nf, &zero, R, &k);
+    int nf = c->nf, k = c->k, mc = c->mc, info = 0;
+    if (mc > 0) {
+        dormqr_("L", "T", &nf, &nf, &mc, c->qr, &nf, c->tau, A, &nf, ws->work, &ws->lwork, &info);
+        dormqr_("R", "N", &nf, &nf, &mc, c->qr, &nf, c->tau, A, &nf, ws->work, &ws->lwork, &info);
+    }
+    for (int j = 0; j < k; j++) memcpy(R + (size_t)j * k, A + (size_t)(mc + j) * nf + mc, (size_t)k * sizeof(double));
 }
 
 /* All eigenvalues of one component at the frozen frame, and the shapes of the lowest
@@ -309,7 +337,7 @@ static hd_status comp_solve(hd_modes_ws *ws, int ci, const hd_frame *fr, int n_v
     /* K x = w M x: M = U^T U, C = U^-T K U^-1, C y = w y (MRRR, all pairs: LAPACK's subset
      * path would bisect, which is slower at these sizes), x = U^-1 y */
     int itype = 1, il = 1, iu = k, got = 0, info = 0;
-    double vl = 0, vu = 0, abstol = 0, one = 1, zero = 0;
+    double vl = 0, vu = 0, abstol = 0, one = 1;
     dpotrf_("U", &k, ws->Mr, &k, &info);
     if (info != 0) return hd_error_set(err, HD_ENUMERIC, "mass matrix not positive definite (dpotrf info %d)", info);
     dsygst_(&itype, "U", &k, ws->Kr, &k, ws->Mr, &k, &info);
@@ -320,8 +348,15 @@ static hd_status comp_solve(hd_modes_ws *ws, int ci, const hd_frame *fr, int n_v
     int n_vec = 0;
     while (n_vec < got && (n_vec < n_vec_min || c->w[n_vec] <= w_cap)) n_vec++;
     if (n_vec > 0) {
+        /* x = U^-1 y, then the shapes Z x = Q [0; x] */
+        int mc = c->mc;
         dtrsm_("L", "U", "N", "N", &k, &n_vec, &one, ws->Mr, &k, ws->X, &k);
-        dgemm_("N", "N", &nf, &n_vec, &k, &one, c->Z, &nf, ws->X, &k, &zero, c->S, &nf);
+        for (int j = 0; j < n_vec; j++) {
+            memset(c->S + (size_t)j * nf, 0, (size_t)mc * sizeof(double));
+            memcpy(c->S + (size_t)j * nf + mc, ws->X + (size_t)j * k, (size_t)k * sizeof(double));
+        }
+        if (mc > 0) dormqr_("L", "N", &nf, &n_vec, &mc, c->qr, &nf, c->tau, c->S, &nf, ws->work, &ws->lwork, &info);
+        if (info != 0) return hd_error_set(err, HD_ENUMERIC, "shapes from the null space failed (dormqr info %d)", info);
     }
     c->found = n_vec;
     return HD_OK;

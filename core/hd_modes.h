@@ -32,6 +32,14 @@ void hd_modes_free(hd_modes *md);
  * coordinate vectors (n_q). */
 void hd_modes_mass_times(const hd_model *m, const hd_frame *fr, const double *x, double *y);
 
+/* The same for n vectors at once (X, Y: n x n_q, one vector after the other), by BLAS. */
+void hd_modes_mass_times_n(const hd_model *m, const hd_frame *fr, int n, const double *X, double *Y);
+
+/* C = S^T MG, row-major na x mm: C[a * mm + j] = s_j . (M g_a), for shapes S (mm x nq) and
+ * mass products MG (na x nq), one vector after the other. With the solver's shapes, which
+ * are M-normalised (S^T M S = I), these are the modal products of the MAC. */
+void hd_modes_gram(int nq, int na, int mm, const double *MG, const double *S, double *C);
+
 /* The highest frequency [Hz] the model's resolution carries in field F at frame fr: below
  * it every mode is within 1 % of the converged frequency. A mode of frequency f puts
  * 2 f tau half-waves on a section whose waves take tau = int dx / c to travel its length

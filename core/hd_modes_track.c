@@ -30,6 +30,9 @@
 #define ZONE 3.0            /* the uncoupled curves are used within ZONE widths (gap / rate) of t* */
 #define STEPS_PER_TRIP 150  /* default longest march step: trip time / this */
 #define CAP 1.25            /* candidates: every mode up to this times the highest branch */
+#define WINDOW 1.1          /* n = 0: modes below WINDOW f_top start branches ... */
+#define DEATH 1.5           /* ... and branches above DEATH times that end */
+#define FE_SCAN 2000        /* points of the trip scanned for the highest f_e */
 
 typedef struct {
     hd_veering pub;
@@ -39,35 +42,39 @@ typedef struct {
     double half;            /* the uncoupled curves are used within this time of t* */
 } veer;
 
-/* One field's families (the two fields are independent about the static state). */
+/* One field's families (the two fields are independent about the static state). Branch
+ * slots: the branches alive at t = 0 first (by frequency), then every branch born later, in
+ * order of birth; a slot that is not alive has frequency NaN in the record. */
 typedef struct {
     const hd_hoist *h;
     const hd_model *m;
     hd_modes_ws *ws;
-    int F, nq, nt, nc;      /* field; coordinates; tracked branches; candidate modes per analysis
-                               (at least nc, and all up to CAP times the highest branch) */
-    /* the current branches: shapes (nt x nq, M-normalised) and frequencies at time t */
+    int F, nq, nt, nb;      /* field; coordinates; slots used; slots available (record stride) */
+    double w_birth;         /* a mode below this that no branch follows starts a branch (0: never) */
+    double w_death;         /* a branch above this ends */
+    /* the current branches: shapes (nb x nq, M-normalised), frequencies at time t, alive */
     double t, *shape, *f;
+    char *alive;
     /* scratch */
-    double *Mx, *mac, *newS, *tmp;
-    int *col;
+    double *G, *MG, *pp, *mac, *newS, *tmp, *bf;
+    int *col, *al;
     /* kept analyses (the record) */
     int nrec, cap;
-    double *rt, *rf;        /* time; branch frequencies nrec x nt */
+    double *rt, *rf;        /* time; branch frequencies nrec x nb (NaN: not alive) */
     int *rout;              /* output sample index or -1 */
     /* after pass 2 */
-    int *rperm;             /* nrec x nt: branch of family k */
-    double *FR;             /* nrec x nt: frequency of family k */
+    int *rperm;             /* nrec x nb: branch of family k */
+    double *FR;             /* nrec x nb: frequency of family k */
     veer *vr;
     int nv;
     long n_analyses;
-    int n_unresolved;
+    int n_unresolved, n_unborn;
     double min_mac;
 } tracker;
 
 void hd_track_default_opts(hd_track_opts *o)
 {
-    o->n[HD_FIELD_U] = o->n[HD_FIELD_Y] = 6;
+    o->n[HD_FIELD_U] = o->n[HD_FIELD_Y] = 0;
     o->samples = 200;
     o->harmonics = 3;
     o->t_tol = 1e-3;
@@ -156,69 +163,91 @@ static void cluster(const double *f, int m, int j, int *j0, int *j1)
     *j0 = a, *j1 = b;
 }
 
-/* A frozen analysis at t: the candidate modes of the field with shapes, *fr the frozen
- * frame. */
+static int n_alive(const tracker *tk)
+{
+    int n = 0;
+    for (int k = 0; k < tk->nt; k++) n += tk->alive[k];
+    return n;
+}
+
+/* A frozen analysis at t: the candidate modes of the field with shapes (at least 2 MARGIN
+ * more than the branches alive, and every mode up to CAP times the highest branch or the
+ * birth window), *fr the frozen frame. */
 static hd_status analyse(tracker *tk, double t, hd_modes *md, hd_frame *fr, hd_error *err)
 {
     hd_frame full;
     tk->m->kinematics(tk->m->kin_ctx, t, &full);
     tk->n_analyses++;
-    double fmax = 0;
-    for (int k = 0; k < tk->nt; k++) fmax = fmax > tk->f[k] ? fmax : tk->f[k];
-    return hd_modes_ws_solve(tk->ws, &full, (hd_field)tk->F, tk->nc, CAP * fmax, md, fr, err);
+    double fmax = tk->w_birth;
+    for (int k = 0; k < tk->nt; k++)
+        if (tk->alive[k] && tk->f[k] > fmax) fmax = tk->f[k];
+    return hd_modes_ws_solve(tk->ws, &full, (hd_field)tk->F, n_alive(tk) + 2 * MARGIN, CAP * fmax, md, fr, err);
 }
 
-/* Matches the current branches to the modes md (frame fr):
- * tk->col[k] gets branch k's mode. Returns the smallest MAC of a match, -1 when out of
- * memory. The MAC with a degenerate cluster is that with the whole eigenspace. */
+/* Matches the alive branches to the modes md (frame fr): tk->col[slot] gets the branch's
+ * mode. Returns the smallest MAC of a match (1 when nothing is alive), -1 when out of
+ * memory. The candidates are M-normalised (S^T M S = I, hd_modes.h), so the MACs of all
+ * pairs are (P^T M S)^2 / diag(P^T M P): one product. The MAC with a degenerate cluster
+ * is that with the whole eigenspace. */
 static double match(tracker *tk, const hd_modes *md, const hd_frame *fr)
 {
-    int nt = tk->nt, mm = md->n[tk->F], nq = tk->nq;
+    int mm = md->n[tk->F], nq = tk->nq, na = 0;
     const double *S = md->shape[tk->F], *fm = md->f[tk->F];
-    for (int j = 0; j < mm; j++) hd_modes_mass_times(tk->m, fr, S + (size_t)j * nq, tk->Mx + (size_t)j * nq);
-    for (int k = 0; k < nt; k++) {
-        const double *p = tk->shape + (size_t)k * nq;
-        hd_modes_mass_times(tk->m, fr, p, tk->tmp);
-        double pp = dot(p, tk->tmp, nq);
-        for (int j = 0; j < mm; j++) {
-            double c = dot(p, tk->Mx + (size_t)j * nq, nq), ss = dot(S + (size_t)j * nq, tk->Mx + (size_t)j * nq, nq);
-            tk->mac[(size_t)k * mm + j] = pp > 0 && ss > 0 ? c * c / (pp * ss) : 0;
+    for (int k = 0; k < tk->nt; k++)
+        if (tk->alive[k]) {
+            memcpy(tk->G + (size_t)na * nq, tk->shape + (size_t)k * nq, (size_t)nq * sizeof(double));
+            tk->al[na++] = k;
         }
+    if (na == 0) return 1;
+    if (mm < na) return 0;  /* cannot happen: the solver returns 2 MARGIN more */
+    hd_modes_mass_times_n(tk->m, fr, na, tk->G, tk->MG);
+    for (int a = 0; a < na; a++) tk->pp[a] = dot(tk->G + (size_t)a * nq, tk->MG + (size_t)a * nq, nq);
+    hd_modes_gram(nq, na, mm, tk->MG, S, tk->mac); /* mac[a * mm + j] = (M g_a) . s_j */
+    for (int a = 0; a < na; a++) {
+        double *row = tk->mac + (size_t)a * mm;
+        for (int j = 0; j < mm; j++) row[j] = tk->pp[a] > 0 ? fmin(row[j] * row[j] / tk->pp[a], 1.0) : 0;
         for (int j = 0; j < mm;) {
             int j0, j1;
             cluster(fm, mm, j, &j0, &j1);
             double sum = 0;
-            for (int c = j0; c < j1; c++) sum += tk->mac[(size_t)k * mm + c];
-            for (int c = j0; c < j1; c++) tk->mac[(size_t)k * mm + c] = sum > 1 ? 1 : sum;
+            for (int c = j0; c < j1; c++) sum += row[c];
+            for (int c = j0; c < j1; c++) row[c] = sum > 1 ? 1 : sum;
             j = j1;
         }
     }
     double *cost = tk->newS;  /* free until accept() */
-    for (size_t i = 0; i < (size_t)nt * mm; i++) cost[i] = 1 - tk->mac[i];
-    if (hungarian(nt, mm, cost, tk->col) != 0) return -1;
+    int *col = (int *)tk->tmp; /* tmp holds n_q >= na doubles */
+    for (size_t i = 0; i < (size_t)na * mm; i++) cost[i] = 1 - tk->mac[i];
+    if (hungarian(na, mm, cost, col) != 0) return -1;
     double worst = 1;
-    for (int k = 0; k < nt; k++) {
-        double c = tk->mac[(size_t)k * mm + tk->col[k]];
+    for (int a = 0; a < na; a++) {
+        double c = tk->mac[(size_t)a * mm + col[a]];
+        tk->col[tk->al[a]] = col[a];
         if (c < worst) worst = c;
     }
     return worst;
 }
 
 /* Makes the matched modes the current branches (a degenerate eigenspace contributes the
- * projection of the previous shape onto it, which keeps the next match unambiguous). */
+ * projection of the previous shape onto it, which keeps the next match unambiguous); then
+ * the births (modes in the window that no branch follows) and deaths (branches above it). */
 static void accept(tracker *tk, const hd_modes *md, const hd_frame *fr)
 {
-    int nt = tk->nt, mm = md->n[tk->F], nq = tk->nq;
+    int mm = md->n[tk->F], nq = tk->nq;
     const double *S = md->shape[tk->F];
-    for (int k = 0; k < nt; k++) {
+    char *taken = (char *)tk->pp;  /* pp holds nb >= mm doubles; free after match() */
+    memset(taken, 0, (size_t)mm);
+    for (int k = 0; k < tk->nt; k++) {
+        if (!tk->alive[k]) continue;
         int j = tk->col[k], j0, j1;
         double *x = tk->newS + (size_t)k * nq;
+        taken[j] = 1;
         cluster(md->f[tk->F], mm, j, &j0, &j1);
         memcpy(x, S + (size_t)j * nq, (size_t)nq * sizeof(double));
         if (j1 - j0 > 1) {
             const double *p = tk->shape + (size_t)k * nq;
             hd_modes_mass_times(tk->m, fr, p, tk->tmp);
-            double *y = tk->Mx;  /* scratch: the projection */
+            double *y = tk->MG;  /* scratch: the projection */
             memset(y, 0, (size_t)nq * sizeof(double));
             for (int c = j0; c < j1; c++) {
                 double a = dot(S + (size_t)c * nq, tk->tmp, nq);
@@ -231,7 +260,20 @@ static void accept(tracker *tk, const hd_modes *md, const hd_frame *fr)
         }
         tk->f[k] = md->f[tk->F][j];
     }
-    memcpy(tk->shape, tk->newS, (size_t)nt * nq * sizeof(double));
+    for (int k = 0; k < tk->nt; k++)
+        if (tk->alive[k]) memcpy(tk->shape + (size_t)k * nq, tk->newS + (size_t)k * nq, (size_t)nq * sizeof(double));
+    for (int k = 0; k < tk->nt; k++)
+        if (tk->alive[k] && tk->f[k] > tk->w_death) tk->alive[k] = 0;
+    for (int j = 0; j < mm; j++) {
+        if (taken[j] || !(md->f[tk->F][j] <= tk->w_birth)) continue;
+        if (tk->nt == tk->nb) {
+            tk->n_unborn++;
+            continue;
+        }
+        int k = tk->nt++;
+        tk->alive[k] = 1, tk->f[k] = md->f[tk->F][j];
+        memcpy(tk->shape + (size_t)k * nq, S + (size_t)j * nq, (size_t)nq * sizeof(double));
+    }
 }
 
 static hd_status record(tracker *tk, int out, hd_error *err)
@@ -242,14 +284,15 @@ static hd_status record(tracker *tk, int out, hd_error *err)
         if (rt) tk->rt = rt;
         int *ro = realloc(tk->rout, (size_t)cap * sizeof(int));
         if (ro) tk->rout = ro;
-        double *rf = realloc(tk->rf, (size_t)cap * tk->nt * sizeof(double));
+        double *rf = realloc(tk->rf, (size_t)cap * tk->nb * sizeof(double));
         if (rf) tk->rf = rf;
         if (!rt || !ro || !rf) return hd_error_set(err, HD_ESYSTEM, "out of memory for the modes along the trip");
         tk->cap = cap;
     }
     tk->rt[tk->nrec] = tk->t;
     tk->rout[tk->nrec] = out;
-    memcpy(tk->rf + (size_t)tk->nrec * tk->nt, tk->f, (size_t)tk->nt * sizeof(double));
+    double *row = tk->rf + (size_t)tk->nrec * tk->nb;
+    for (int k = 0; k < tk->nb; k++) row[k] = k < tk->nt && tk->alive[k] ? tk->f[k] : NAN;
     tk->nrec++;
     return HD_OK;
 }
@@ -288,24 +331,27 @@ static hd_status step_to(tracker *tk, double t, int depth, int out, hd_error *er
 /* Makes the branches those of kept analysis r again (recomputed, matched by frequency). */
 static hd_status load_branches(tracker *tk, int r, hd_error *err)
 {
+    int nb = tk->nb, nq = tk->nq;
+    const double *row = tk->rf + (size_t)r * nb;
+    for (int k = 0; k < tk->nt; k++) tk->alive[k] = isfinite(row[k]), tk->f[k] = row[k];
     hd_modes md;
     hd_frame fr;
     hd_status st = analyse(tk, tk->rt[r], &md, &fr, err);
     if (st != HD_OK) return st;
-    int nt = tk->nt, mm = md.n[tk->F], nq = tk->nq;
+    int mm = md.n[tk->F];
     char *used = calloc((size_t)mm + 1, 1);
     if (!used) {
         hd_modes_free(&md);
         return hd_error_set(err, HD_ESYSTEM, "out of memory");
     }
-    for (int k = 0; k < nt; k++) {
-        double want = tk->rf[(size_t)r * nt + k], best = INFINITY;
+    for (int k = 0; k < tk->nt; k++) {
+        if (!tk->alive[k]) continue;
+        double want = row[k], best = INFINITY;
         int jb = 0;
         for (int j = 0; j < mm; j++)
             if (!used[j] && fabs(md.f[tk->F][j] - want) < best) best = fabs(md.f[tk->F][j] - want), jb = j;
         used[jb] = 1;
         memcpy(tk->shape + (size_t)k * nq, md.shape[tk->F] + (size_t)jb * nq, (size_t)nq * sizeof(double));
-        tk->f[k] = want;
     }
     free(used);
     tk->t = tk->rt[r];
@@ -352,12 +398,14 @@ static veer *add_veer(tracker *tk, int a, int b, double t, double gap, double ra
  * the places where two branches cross outright. */
 static hd_status find_veerings(tracker *tk, int diabatic, hd_error *err)
 {
-    int nt = tk->nt;
-    int *ord = malloc((size_t)nt * sizeof(int));
+    int nb = tk->nb;
+    int *ord = malloc((size_t)nb * sizeof(int));
     if (!ord) return hd_error_set(err, HD_ESYSTEM, "out of memory");
     for (int r = 1; r + 1 < tk->nrec; r++) {
-        const double *f0 = tk->rf + (size_t)(r - 1) * nt, *f1 = f0 + nt, *f2 = f1 + nt;
-        for (int k = 0; k < nt; k++) ord[k] = k;
+        const double *f0 = tk->rf + (size_t)(r - 1) * nb, *f1 = f0 + nb, *f2 = f1 + nb;
+        int nt = 0;  /* the branches alive at all three analyses, sorted at r */
+        for (int k = 0; k < tk->nt; k++)
+            if (isfinite(f0[k]) && isfinite(f1[k]) && isfinite(f2[k])) ord[nt++] = k;
         for (int i = 1; i < nt; i++)
             for (int j = i; j > 0 && f1[ord[j]] < f1[ord[j - 1]]; j--) {
                 int x = ord[j];
@@ -422,7 +470,7 @@ static void uncouple(const veer *v, double t, double *fa, double *fb)
  * around them, and the frequency of each family at each kept analysis (FR). */
 static hd_status build_families(tracker *tk, hd_error *err)
 {
-    int nt = tk->nt;
+    int nt = tk->nb;
     size_t nn = (size_t)tk->nrec * nt;
     int *perm = malloc((size_t)nt * sizeof(int)), *inv = malloc((size_t)nt * sizeof(int));
     double *rc = malloc(nn * sizeof(double));
@@ -481,9 +529,9 @@ static hd_status family_freq(tracker *tk, int k, int r, double t, double *out, h
         hd_modes_free(&md);
         return hd_error_set(err, HD_ESYSTEM, "out of memory in the mode assignment");
     }
-    double *bf = tk->tmp;  /* branch frequencies at t (tmp holds n_q >= nt doubles) */
-    for (int j = 0; j < tk->nt; j++) bf[j] = md.f[tk->F][tk->col[j]];
-    int b = tk->rperm[(size_t)r * tk->nt + k];
+    double *bf = tk->bf;  /* branch frequencies at t */
+    for (int j = 0; j < tk->nb; j++) bf[j] = j < tk->nt && tk->alive[j] ? md.f[tk->F][tk->col[j]] : NAN;
+    int b = tk->rperm[(size_t)r * tk->nb + k];
     for (int i = 0; i < tk->nv; i++) {
         const veer *v = &tk->vr[i];
         uncouple(v, t, bf + v->a, bf + v->b);
@@ -504,7 +552,7 @@ static int cmp_cross(const void *a, const void *b)
 /* Illinois (modified regula falsi) on g(t) = f_k(t) - h f_e(t) over (t_r, t_r+1]. */
 static hd_status refine(tracker *tk, int k, int hm, int r, double tol, double *tc, hd_error *err)
 {
-    int nt = tk->nt;
+    int nt = tk->nb;
     double a = tk->rt[r], b = tk->rt[r + 1];
     double ga = tk->FR[(size_t)r * nt + k] - hm * hd_track_fe(tk->h, a);
     double gb = tk->FR[(size_t)(r + 1) * nt + k] - hm * hd_track_fe(tk->h, b);
@@ -537,13 +585,14 @@ static hd_status refine(tracker *tk, int k, int hm, int r, double tol, double *t
 
 static hd_status find_crossings(tracker *tk, int n, int harmonics, double tol, hd_track *tr, hd_error *err)
 {
-    int loaded = -1, nt = tk->nt;
-    for (int k = 0; k < n; k++)
-        for (int hm = 1; hm <= harmonics; hm++)
-            for (int r = 0; r + 1 < tk->nrec; r++) {
+    int loaded = -1, nt = tk->nb;
+    /* interval by interval, so that the crossings of one interval share its branches */
+    for (int r = 0; r + 1 < tk->nrec; r++)
+        for (int k = 0; k < n; k++)
+            for (int hm = 1; hm <= harmonics; hm++) {
                 double g0 = tk->FR[(size_t)r * nt + k] - hm * hd_track_fe(tk->h, tk->rt[r]);
                 double g1 = tk->FR[(size_t)(r + 1) * nt + k] - hm * hd_track_fe(tk->h, tk->rt[r + 1]);
-                if ((g0 > 0) == (g1 > 0)) continue;
+                if (!isfinite(g0) || !isfinite(g1) || (g0 > 0) == (g1 > 0)) continue;
                 hd_status st = HD_OK;
                 if (loaded != r) st = load_branches(tk, r, err);
                 loaded = r;
@@ -561,6 +610,9 @@ static hd_status find_crossings(tracker *tk, int n, int harmonics, double tol, h
                 c->rising = g0 > 0;
                 c->sweep = fabs(g1 - g0) / (tk->rt[r + 1] - tk->rt[r]);
                 c->phase = hd_track_phase(tk->h, tc);
+                hd_frame fr;
+                tk->m->kinematics(tk->m->kin_ctx, tc, &fr);
+                c->carried = c->f <= hd_modes_carried_frequency(tk->m, &fr, (hd_field)tk->F);
             }
     return HD_OK;
 }
@@ -569,16 +621,17 @@ static hd_status find_crossings(tracker *tk, int n, int harmonics, double tol, h
 
 static void tracker_free(tracker *tk)
 {
-    free(tk->shape), free(tk->f), free(tk->col), free(tk->rf), free(tk->rperm), free(tk->FR);
-    free(tk->Mx), free(tk->mac), free(tk->newS), free(tk->tmp);
+    free(tk->shape), free(tk->f), free(tk->alive), free(tk->col), free(tk->al), free(tk->rf), free(tk->rperm);
+    free(tk->FR), free(tk->G), free(tk->MG), free(tk->pp), free(tk->mac), free(tk->newS), free(tk->tmp), free(tk->bf);
     free(tk->rt), free(tk->rout), free(tk->vr);
     memset(tk, 0, sizeof *tk);
 }
 
 static hd_status check_opts(const hd_track_opts *o, hd_error *err)
 {
-    if (o->n[0] < 1 || o->n[1] < 1)
-        return hd_error_set(err, HD_EINPUT, "modes along the trip: n must be >= 1 per field, got %d and %d", o->n[0], o->n[1]);
+    if (o->n[0] < 0 || o->n[1] < 0)
+        return hd_error_set(err, HD_EINPUT, "modes along the trip: n must be >= 0 per field (0: every family the "
+                            "excitation reaches), got %d and %d", o->n[0], o->n[1]);
     if (o->samples < 2)
         return hd_error_set(err, HD_EINPUT, "modes along the trip: samples must be >= 2, got %d", o->samples);
     if (o->harmonics < 0 || o->harmonics > HD_TRACK_MAX_HARMONICS)
@@ -591,35 +644,53 @@ static hd_status check_opts(const hd_track_opts *o, hd_error *err)
     return HD_OK;
 }
 
-/* The branches at t = 0: the lowest n + MARGIN modes; *n is clipped to what the field has. */
-static hd_status tracker_init(tracker *tk, const hd_hoist *h, hd_modes_ws *ws, int F, int *n, hd_error *err)
+/* The branches at t = 0. n > 0: the lowest n + MARGIN modes, for good (*n is clipped to what
+ * the field has). n = 0: every mode below the birth window w_birth, and later every mode
+ * that enters it. */
+static hd_status tracker_init(tracker *tk, const hd_hoist *h, hd_modes_ws *ws, int F, int *n, double w_birth,
+                              hd_error *err)
 {
     memset(tk, 0, sizeof *tk);
     tk->h = h, tk->m = &h->model, tk->ws = ws, tk->F = F, tk->nq = h->model.n_q, tk->min_mac = 1;
-    tk->nc = tk->nq;
     hd_modes md;
-    hd_frame fr;
-    hd_status st = analyse(tk, 0.0, &md, &fr, err);
+    hd_frame full, fr;
+    tk->m->kinematics(tk->m->kin_ctx, 0.0, &full);
+    tk->n_analyses++;
+    hd_status st = hd_modes_ws_solve(ws, &full, (hd_field)F, tk->nq, 0, &md, &fr, err);
     if (st != HD_OK) return st;
-    int avail = md.n[F];
-    if (*n > avail) *n = avail;
-    tk->nt = *n + MARGIN < avail ? *n + MARGIN : avail;
-    tk->nc = tk->nt + 2 * MARGIN < avail ? tk->nt + 2 * MARGIN : avail;
-    size_t nq = (size_t)tk->nq;
-    tk->shape = malloc(tk->nt * nq * sizeof(double));
-    tk->f = malloc((size_t)tk->nt * sizeof(double));
-    tk->col = malloc((size_t)tk->nt * sizeof(int));
-    tk->Mx = malloc(nq * nq * sizeof(double));
-    tk->mac = malloc(nq * nq * sizeof(double));
-    tk->newS = malloc(nq * nq * sizeof(double));
+    int avail = md.n[F], nt0;
+    if (*n > 0) {
+        if (*n > avail) *n = avail;
+        nt0 = *n + MARGIN < avail ? *n + MARGIN : avail;
+        tk->nb = nt0, tk->w_birth = 0, tk->w_death = INFINITY;
+    } else {
+        for (nt0 = 0; nt0 < avail && md.f[F][nt0] <= w_birth;) nt0++;
+        if (nt0 < 1 && avail > 0) nt0 = 1;
+        tk->nb = 2 * avail + 2 * MARGIN, tk->w_birth = w_birth, tk->w_death = DEATH * w_birth;
+    }
+    size_t nq = (size_t)tk->nq, nb = (size_t)tk->nb;
+    tk->shape = malloc(nb * nq * sizeof(double));
+    tk->f = malloc(nb * sizeof(double));
+    tk->alive = calloc(nb, 1);
+    tk->col = malloc(nb * sizeof(int));
+    tk->al = malloc(nb * sizeof(int));
+    tk->G = malloc(nb * nq * sizeof(double));
+    tk->MG = malloc(nb * nq * sizeof(double));
+    tk->pp = malloc((nb + nq) * sizeof(double));
+    tk->mac = malloc(nb * nq * sizeof(double));
+    tk->newS = malloc((nb + nq) * nq * sizeof(double));
     tk->tmp = malloc(nq * sizeof(double));
-    if (avail < 1 || !tk->shape || !tk->f || !tk->col || !tk->Mx || !tk->mac || !tk->newS || !tk->tmp) {
+    tk->bf = malloc(nb * sizeof(double));
+    if (avail < 1 || !tk->shape || !tk->f || !tk->alive || !tk->col || !tk->al || !tk->G || !tk->MG || !tk->pp ||
+        !tk->mac || !tk->newS || !tk->tmp || !tk->bf) {
         hd_modes_free(&md);
         return hd_error_set(err, avail < 1 ? HD_EINPUT : HD_ESYSTEM, "no %s modes to follow",
                             F == HD_FIELD_U ? "longitudinal" : "lateral");
     }
-    memcpy(tk->shape, md.shape[F], tk->nt * nq * sizeof(double));
-    memcpy(tk->f, md.f[F], (size_t)tk->nt * sizeof(double));
+    tk->nt = nt0;
+    memcpy(tk->shape, md.shape[F], (size_t)nt0 * nq * sizeof(double));
+    memcpy(tk->f, md.f[F], (size_t)nt0 * sizeof(double));
+    memset(tk->alive, 1, (size_t)nt0);
     hd_modes_free(&md);
     return record(tk, 0, err);
 }
@@ -628,9 +699,9 @@ static hd_status tracker_init(tracker *tk, const hd_hoist *h, hd_modes_ws *ws, i
 static hd_status track_field(tracker *tk, const hd_hoist *h, hd_modes_ws *ws, int F, const hd_track_opts *o,
                              hd_track *tr, hd_error *err)
 {
-    hd_status st = tracker_init(tk, h, ws, F, &tr->n[F], err);
+    hd_status st = tracker_init(tk, h, ws, F, &tr->n[F], WINDOW * tr->f_top, err);
     double T = hd_hoist_trip_time(h), dt_max = o->dt_max > 0 ? o->dt_max : T / STEPS_PER_TRIP;
-    int K = o->samples, n = tr->n[F];
+    int K = o->samples;
     for (int i = 1; st == HD_OK && i < K; i++) {
         double ta = T * (i - 1) / (K - 1), tb = i == K - 1 ? T : T * i / (K - 1);
         int nsub = (int)ceil((tb - ta) / dt_max - 1e-9);
@@ -638,6 +709,8 @@ static hd_status track_field(tracker *tk, const hd_hoist *h, hd_modes_ws *ws, in
         for (int j = 1; st == HD_OK && j <= nsub; j++)
             st = step_to(tk, j == nsub ? tb : ta + (tb - ta) * j / nsub, 0, j == nsub ? i : -1, err);
     }
+    if (st == HD_OK && o->n[F] == 0) tr->n[F] = tk->nt;  /* every family followed */
+    int n = tr->n[F];
     if (st == HD_OK) st = find_veerings(tk, o->diabatic, err);
     if (st == HD_OK) st = build_families(tk, err);
     if (st == HD_OK) tr->f[F] = malloc((size_t)K * n * sizeof(double) + 1);
@@ -645,7 +718,7 @@ static hd_status track_field(tracker *tk, const hd_hoist *h, hd_modes_ws *ws, in
     if (st != HD_OK) return st;
     for (int r = 0; r < tk->nrec; r++)
         if (tk->rout[r] >= 0)
-            for (int k = 0; k < n; k++) tr->f[F][(size_t)tk->rout[r] * n + k] = tk->FR[(size_t)r * tk->nt + k];
+            for (int k = 0; k < n; k++) tr->f[F][(size_t)tk->rout[r] * n + k] = tk->FR[(size_t)r * tk->nb + k];
     for (int i = 0; i < tk->nv; i++) {
         const hd_veering *v = &tk->vr[i].pub;
         if (v->mode_lo >= n && v->mode_hi >= n) continue;  /* between unreported families */
@@ -657,6 +730,7 @@ static hd_status track_field(tracker *tk, const hd_hoist *h, hd_modes_ws *ws, in
     if (o->harmonics > 0) st = find_crossings(tk, n, o->harmonics, o->t_tol, tr, err);
     tr->n_points += tk->nrec;
     tr->n_unresolved += tk->n_unresolved;
+    tr->n_unborn += tk->n_unborn;
     if (tk->min_mac < tr->min_mac) tr->min_mac = tk->min_mac;
     tr->n_analyses += tk->n_analyses;
     return st;
@@ -671,14 +745,22 @@ hd_status hd_track_along(const hd_hoist *h, const hd_track_opts *o, hd_track *tr
     tr->K = K, tr->n[0] = o->n[0], tr->n[1] = o->n[1], tr->min_mac = 1;
     tr->t = malloc((size_t)K * sizeof(double)), tr->s = malloc((size_t)K * sizeof(double));
     tr->l1 = malloc((size_t)K * sizeof(double)), tr->fe = malloc((size_t)K * sizeof(double));
-    if (!tr->t || !tr->s || !tr->l1 || !tr->fe) st = hd_error_set(err, HD_ESYSTEM, "out of memory for %d samples", K);
+    tr->carried[0] = malloc((size_t)K * sizeof(double)), tr->carried[1] = malloc((size_t)K * sizeof(double));
+    if (!tr->t || !tr->s || !tr->l1 || !tr->fe || !tr->carried[0] || !tr->carried[1])
+        st = hd_error_set(err, HD_ESYSTEM, "out of memory for %d samples", K);
     double T = hd_hoist_trip_time(h);
     for (int i = 0; st == HD_OK && i < K; i++) {
         double t = i == K - 1 ? T : T * i / (K - 1), l[4];
+        hd_frame fr;
         hd_profile_eval(&h->prof, t, &tr->s[i], NULL, NULL);
         hd_hoist_lengths(h, t, l);
         tr->t[i] = t, tr->l1[i] = l[0], tr->fe[i] = hd_track_fe(h, t);
+        h->model.kinematics(h->model.kin_ctx, t, &fr);
+        for (int F = 0; F < 2; F++) tr->carried[F][i] = hd_modes_carried_frequency(&h->model, &fr, (hd_field)F);
     }
+    /* the highest frequency the excitation reaches: its highest harmonic at the top speed */
+    for (int i = 0; i <= FE_SCAN; i++) tr->f_top = fmax(tr->f_top, hd_track_fe(h, T * i / FE_SCAN));
+    tr->f_top *= o->harmonics > 1 ? o->harmonics : 1;
     hd_modes_ws *ws = NULL;
     if (st == HD_OK) st = hd_modes_ws_create(&h->model, &ws, err);
     for (int F = 0; F < 2 && st == HD_OK; F++) {
@@ -696,7 +778,7 @@ hd_status hd_track_along(const hd_hoist *h, const hd_track_opts *o, hd_track *tr
 void hd_track_free(hd_track *tr)
 {
     free(tr->t), free(tr->s), free(tr->l1), free(tr->fe);
-    free(tr->f[0]), free(tr->f[1]);
+    free(tr->f[0]), free(tr->f[1]), free(tr->carried[0]), free(tr->carried[1]);
     free(tr->cross), free(tr->veer);
     memset(tr, 0, sizeof *tr);
 }

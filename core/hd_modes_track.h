@@ -21,7 +21,11 @@
 #define HD_TRACK_MAX_HARMONICS 8
 
 typedef struct {
-    int n[2];          /* families reported per field [HD_FIELD_U], [HD_FIELD_Y] (>= 1) */
+    int n[2];          /* families per field [HD_FIELD_U], [HD_FIELD_Y]: n > 0 the lowest n at
+                          t = 0; 0 (default) every family the excitation reaches: all that
+                          come below 1.1 f_top during the trip (f_top: the highest harmonic
+                          at the top speed), those below it at t = 0 first, by frequency,
+                          then the others in the order they come down */
     int samples;       /* output times, evenly spaced over [0, trip time] (>= 2) */
     int harmonics;     /* crossings with h f_e for h = 1..harmonics (0..HD_TRACK_MAX_HARMONICS) */
     double t_tol;      /* crossing times to this tolerance [s] (> 0) */
@@ -29,7 +33,8 @@ typedef struct {
     int diabatic;      /* 1: fast veerings are crossed (default); 0: families never leave a curve */
 } hd_track_opts;
 
-/* n = 6 per field, 200 samples, 3 harmonics, t_tol = 1e-3 s, diabatic. */
+/* n = 0 (every family the excitation reaches), 200 samples, 3 harmonics, t_tol = 1e-3 s,
+ * diabatic. */
 void hd_track_default_opts(hd_track_opts *o);
 
 typedef enum { HD_PHASE_ACCEL = 0, HD_PHASE_CRUISE = 1, HD_PHASE_DECEL = 2, HD_PHASE_REST = 3 } hd_phase;
@@ -41,6 +46,8 @@ typedef struct {
     double sweep;               /* |d(f_k - h f_e)/dt| there [Hz/s]: the slower the passage,
                                    the more a resonance builds up */
     hd_phase phase;             /* of the motion profile at t */
+    int carried;                /* 1: f is within what the model's resolution carries there
+                                   (hd_modes_carried_frequency), 0: the model is too coarse */
 } hd_crossing;
 
 typedef struct {
@@ -55,7 +62,10 @@ typedef struct {
 typedef struct {
     int K, n[2];                /* samples; families per field (clipped to what the model has) */
     double *t, *s, *l1, *fe;    /* K each: time, distance travelled, l1, f_e [Hz] */
-    double *f[2];               /* K x n[field], row-major: family k at sample i is f[i * n + k] */
+    double *f[2];               /* K x n[field], row-major: family k at sample i is f[i * n + k];
+                                   NaN where the family is not followed (above the window) */
+    double *carried[2];         /* K each: the highest frequency the model carries per field */
+    double f_top;               /* the highest frequency the excitation reaches [Hz] */
     int n_cross;
     hd_crossing *cross;         /* sorted by time */
     int n_veer;
@@ -63,10 +73,11 @@ typedef struct {
     long n_analyses;            /* frozen modal analyses done, refinements and crossings included */
     int n_points;               /* analyses kept along the trip (samples plus refinements) */
     int n_unresolved;           /* steps still ambiguous at the finest refinement (expect 0) */
+    int n_unborn;               /* modes that entered the window with no slot left (expect 0) */
     double min_mac;             /* smallest MAC of a family between two consecutive analyses */
 } hd_track;
 
-/* Follows the first o->n families of each field along the whole trip of h and finds their
+/* Follows the families of each field (o->n) along the whole trip of h and finds their
  * crossings with h f_e. Nothing is printed; on failure *tr is empty and err says why
  * (HD_EINPUT for bad options, naming the field of hd_track_opts). */
 hd_status hd_track_along(const hd_hoist *h, const hd_track_opts *o, hd_track *tr, hd_error *err);

@@ -19,6 +19,10 @@
 #include "hd_ref.h"
 #include "test_util.h"
 
+/* the accuracies docs/modes.md and the README claim, with a small margin */
+#define TOL_U 1.5e-6      /* the loop's first four longitudinal frequencies: 0.0001 % */
+#define TOL_Y3 2e-3       /* the first three lateral ones at N_y = 8: up to 0.17 % */
+
 /* ---- 1. longitudinal, exact ------------------------------------------------------------ */
 
 static void longitudinal(const hd_hoist *h, hd_modes_ws *ws)
@@ -47,11 +51,11 @@ static void longitudinal(const hd_hoist *h, hd_modes_ws *ws)
             eb = fmax(eb, tu_rel(b.f[HD_FIELD_U][k], a.f[HD_FIELD_U][k]));
             worst = fmax(worst, e[k]);
         }
-        CHECK(e[0] < 0.005 && e[1] < 0.005 && e[2] < 0.005 && e[3] < 0.005,
+        CHECK(e[0] < TOL_U && e[1] < TOL_U && e[2] < TOL_U && e[3] < TOL_U,
               "tensioned, l1 = %5.1f m (t = %6.3f s): %.5f %.5f %.5f %.5f Hz vs exact %.5f %.5f %.5f %.5f, "
-              "errors %.4f %.4f %.4f %.4f %%", l1s[p], t, a.f[0][0], a.f[0][1], a.f[0][2], a.f[0][3], exact[0],
+              "errors %.5f %.5f %.5f %.5f %%", l1s[p], t, a.f[0][0], a.f[0][1], a.f[0][2], a.f[0][3], exact[0],
               exact[1], exact[2], exact[3], 100 * e[0], 100 * e[1], 100 * e[2], 100 * e[3]);
-        CHECK(eb < 1e-9, "  the along-the-trip solver (workspace, dsyevr) agrees to %.1e", eb);
+        CHECK(eb < 1e-9, "  the lowest four alone (workspace solver, n_want = 4) agree with all of them to %.1e", eb);
         if (p == 2)
             CHECK((exact[1] - exact[0]) / exact[0] < 0.01 && tu_rel(a.f[0][1] - a.f[0][0], exact[1] - exact[0]) < 0.05,
                   "  mid-trip: the close pair is resolved, gap %.5f Hz vs exact %.5f Hz", a.f[0][1] - a.f[0][0],
@@ -59,7 +63,8 @@ static void longitudinal(const hd_hoist *h, hd_modes_ws *ws)
         hd_modes_free(&a);
         hd_modes_free(&b);
     }
-    printf("  worst longitudinal error over the five positions: %.4f %%\n", 100 * worst);
+    CHECK(worst < TOL_U, "worst longitudinal error over the five positions: %.5f %% (README and docs/modes.md: "
+          "0.0001 %%)", 100 * worst);
 }
 
 /* ---- 2. lateral against lumped-mass finite elements ------------------------------------ */
@@ -147,12 +152,89 @@ static void lateral(const hd_hoist *h)
         qsort(coarse, 6, sizeof *coarse, cmp_double);
         for (int k = 0; k < 3; k++) {
             double e = tu_rel(md.f[HD_FIELD_Y][k], ref[k]);
-            CHECK(e < 0.01 && tu_rel(coarse[k], ref[k]) < 1e-4,
+            CHECK(e < TOL_Y3 && tu_rel(coarse[k], ref[k]) < 1e-4,
                   "lateral, l1 = %.0f m: f%d = %.6f Hz vs finite elements %.6f Hz (4000 + 4000 elements per side; "
                   "2000: %.6f), error %.4f %%", l1s[p], k + 1, md.f[HD_FIELD_Y][k], ref[k], coarse[k], 100 * e);
         }
         hd_modes_free(&md);
     }
+}
+
+/* The lowest n lateral frequencies of each side (f[0..n-1] left, f[n..2n-1] right) by the
+ * finite elements above, extrapolated from 2000 and 4000 elements per rope (Richardson: the
+ * lumped-mass error falls like 1 / E^2), so that the reference is good to about 1e-8. */
+static void sides_reference(const hd_hoist *h, const double l[4], int n, double *f)
+{
+    const hd_scenario *sc = &h->sc;
+    double rho = h->rho, g = sc->g, T_p = 0.5 * (sc->m_p * g + sc->F_T), *c = malloc(2 * (size_t)n * sizeof(double));
+    double T1 = sc->m_c1 * g + rho * g * l[1] + T_p, T2 = sc->m_c2 * g + rho * g * l[2] + T_p;
+    string_side(l[0], l[1], rho, g, sc->m_c1, sc->k_c, T1, T_p, 4000, n, f);
+    string_side(l[3], l[2], rho, g, sc->m_c2, sc->k_c, T2, T_p, 4000, n, f + n);
+    string_side(l[0], l[1], rho, g, sc->m_c1, sc->k_c, T1, T_p, 2000, n, c);
+    string_side(l[3], l[2], rho, g, sc->m_c2, sc->k_c, T2, T_p, 2000, n, c + n);
+    for (int i = 0; i < 2 * n; i++) f[i] = (4 * f[i] - c[i]) / 3;
+    free(c);
+}
+
+/* 2b. The higher lateral families at a converged resolution (N_y = 40): every mode the model
+ * says it carries (below hd_modes_carried_frequency) within HD_MODES_CARRY_TOL of the
+ * finite elements, side by side (a mode's side: where its shape lives); and the bound is not
+ * loose: the modes above it are worse. */
+static void lateral_higher(void)
+{
+    hd_scenario sc;
+    hd_scenario_default(&sc);
+    sc.N_y = 40;
+    hd_hoist *h = malloc(sizeof *h);
+    hd_error err;
+    if (hd_hoist_build(h, &sc, 1, &err) != HD_OK) {
+        CHECK(0, "build at N_y = 40: %s", err.msg);
+        free(h);
+        return;
+    }
+    enum { NREF = 90 };
+    static const double l1s[4] = {853, 600, 441.5, 100};
+    double worst_all = 0;
+    int carried_all = 0;
+    for (int p = 0; p < 4; p++) {
+        double t = fx_time_at_l1(h, l1s[p]), l[4], ref[2 * NREF];
+        hd_hoist_lengths(h, t, l);
+        hd_frame fr;
+        h->model.kinematics(h->model.kin_ctx, t, &fr);
+        hd_modes md;
+        if (hd_modes_compute(&h->model, &fr, 1, &md, &err) != HD_OK) {
+            CHECK(0, "modal analysis: %s", err.msg);
+            break;
+        }
+        sides_reference(h, l, NREF, ref);
+        double fc = hd_modes_carried_frequency(&h->model, &fr, HD_FIELD_Y), worst = 0, above = 0;
+        int idx[2] = {0, 0}, carried = 0, nq = h->model.n_q;
+        for (int k = 0; k < md.n[HD_FIELD_Y]; k++) {
+            const double *x = md.shape[HD_FIELD_Y] + (size_t)k * nq;
+            double e[2] = {0, 0};
+            for (int slot = 0; slot < 4; slot++) {
+                const hd_section *S = &h->model.sec[h->sec[slot]];
+                for (int j = 0; j < S->ny; j++) e[slot >= 2] += x[S->off + S->nu + j] * x[S->off + S->nu + j];
+            }
+            int side = e[1] > e[0], i = idx[side]++;
+            double f = md.f[HD_FIELD_Y][k];
+            if (i >= NREF) continue;
+            double err_k = tu_rel(f, ref[side * NREF + i]);
+            if (f <= fc) carried++, worst = fmax(worst, err_k);
+            else if (f <= 1.5 * fc) above = fmax(above, err_k);
+        }
+        CHECK(carried > 10 && worst < HD_MODES_CARRY_TOL && above > HD_MODES_CARRY_TOL,
+              "lateral, N_y = 40, l1 = %5.1f m: the %d modes below the carried %.4f Hz within %.3f %% of the finite "
+              "elements (worst); up to 1.5 times that, up to %.2f %% off", l1s[p], carried, fc, 100 * worst, 100 * above);
+        if (p == 2)
+            CHECK(fc > 1.05 * hd_track_fe(h, t), "  mid-trip the model carries the excitation f_e = %.4f Hz (up to %.4f Hz)",
+                  hd_track_fe(h, t), fc);
+        worst_all = fmax(worst_all, worst), carried_all += carried;
+        hd_modes_free(&md);
+    }
+    printf("  lateral, N_y = 40: %d carried modes at four positions, worst %.4f %%\n", carried_all, 100 * worst_all);
+    hd_hoist_free(h);
+    free(h);
 }
 
 /* ---- 3. families along the trip -------------------------------------------------------- */
@@ -195,12 +277,72 @@ static const hd_crossing *find_crossing(const hd_track *tr, int F, int mode, int
     return best;
 }
 
+/* 3b. The default follows every family the excitation reaches: at every sample, the families
+ * below f_top (the highest harmonic at the top speed) are exactly the frozen modes there, as
+ * many and at the same frequencies (but for the uncoupled stretches of crossed veerings,
+ * within a gap). The lowest n + 4 of t = 0 alone (the old rule) miss some. */
+static void coverage(const hd_hoist *h)
+{
+    hd_track_opts o;
+    hd_track_default_opts(&o);
+    hd_track tr, fixed;
+    hd_error err;
+    if (hd_track_along(h, &o, &tr, &err) != HD_OK) {
+        CHECK(0, "along the trip: %s", err.msg);
+        return;
+    }
+    o.n[0] = o.n[1] = 6;
+    if (hd_track_along(h, &o, &fixed, &err) != HD_OK) {
+        CHECK(0, "along the trip: %s", err.msg);
+        hd_track_free(&tr);
+        return;
+    }
+    for (int F = 0; F < 2; F++) {
+        int bad = 0, missed_fixed = 0, modes = 0;
+        double worst = 0;
+        for (int i = 0; i < tr.K; i++) {
+            hd_frame fr;
+            h->model.kinematics(h->model.kin_ctx, tr.t[i], &fr);
+            hd_modes md;
+            if (hd_modes_compute(&h->model, &fr, 0, &md, &err) != HD_OK) break;
+            int nm = 0, nf = 0, nfix = 0;
+            double ff[256];
+            while (nm < md.n[F] && md.f[F][nm] <= tr.f_top) nm++;
+            for (int k = 0; k < tr.n[F] && nf < 256; k++) {
+                double f = tr.f[F][(size_t)i * tr.n[F] + k];
+                if (f <= tr.f_top) ff[nf++] = f;
+            }
+            qsort(ff, (size_t)nf, sizeof *ff, cmp_double);
+            /* sorted, the families are the modes, but for the pull towards the uncoupled curves
+             * at a crossed veering, which keeps a branch within half its gap to the next */
+            for (int j = 0; j < nf && j < nm; j++) {
+                double lo = j > 0 ? md.f[F][j] - md.f[F][j - 1] : 0, hi = j + 1 < md.n[F] ? md.f[F][j + 1] - md.f[F][j] : 0;
+                worst = fmax(worst, fabs(ff[j] - md.f[F][j]) / (0.5 * fmax(lo, hi)));
+            }
+            for (int k = 0; k < fixed.n[F]; k++) nfix += fixed.f[F][(size_t)i * fixed.n[F] + k] <= tr.f_top;
+            bad += nf != nm, missed_fixed += nfix < nm, modes += nm;
+            hd_modes_free(&md);
+        }
+        CHECK(bad == 0 && worst <= 1, "%s: at each of %d samples the families below f_top = %.4f Hz are the frozen "
+              "modes there (%d in all; %d samples differ in number; sorted, each within %.2f of half the gap to the "
+              "next mode)",
+              F ? "lateral" : "longitudinal", tr.K, tr.f_top, modes, bad, worst);
+        if (F == HD_FIELD_Y)
+            CHECK(missed_fixed > 0, "  the lowest 6 + 4 families of t = 0 alone miss modes below f_top at %d samples",
+                  missed_fixed);
+    }
+    printf("  every family reached: %d longitudinal and %d lateral families followed at N_y = %d\n", tr.n[0], tr.n[1],
+           h->sc.N_y);
+    hd_track_free(&tr), hd_track_free(&fixed);
+}
+
 static void families(const hd_hoist *h)
 {
     hd_track_opts o;
     hd_track_default_opts(&o);
     hd_track dense, coarse, few;
     hd_error err;
+    o.n[0] = o.n[1] = 6;  /* the tracking itself, on the lowest families of t = 0 */
     o.samples = 1000;
     if (hd_track_along(h, &o, &dense, &err) != HD_OK) {
         CHECK(0, "along the trip: %s", err.msg);
@@ -290,7 +432,9 @@ int main(void)
     REQUIRE_OK(hd_modes_ws_create(&h->model, &ws, &err), err);
     longitudinal(h, ws);
     lateral(h);
+    lateral_higher();
     families(h);
+    coverage(h);
     hd_modes_ws_free(ws);
     hd_hoist_free(h);
     free(h);

@@ -68,13 +68,26 @@ static const hd_crossing *crossing_of(const hd_track *tr, int mode, int hm, int 
     return NULL;
 }
 
+/* The crossed veering of c's family whose uncoupled stretch (3 widths gap / rate, where the
+ * family's frequency is the uncoupled curve, not an eigenfrequency) holds c, or NULL. */
+static const hd_veering *zone_of(const hd_track *tr, const hd_crossing *c)
+{
+    for (int v = 0; v < tr->n_veer; v++) {
+        const hd_veering *w = &tr->veer[v];
+        if (w->field == c->field && w->crossed && w->gap > 0 && (w->mode_lo == c->mode || w->mode_hi == c->mode) &&
+            fabs(w->t - c->t) < 3 * w->gap / w->rate)
+            return w;
+    }
+    return NULL;
+}
+
 /* 1: crossings against a frozen analysis at their time */
 static void map_checks(double vmax, const hd_track *tr)
 {
     hd_hoist h;
     if (build(&h, vmax, 0.002)) return;
-    double worst = 0;
-    int n = 0;
+    double worst = 0, worst_zone = 0;
+    int n = 0, nz = 0, lateral = 0;
     for (int i = 0; i < tr->n_cross; i++) {
         const hd_crossing *c = &tr->cross[i];
         hd_frame fr;
@@ -83,14 +96,18 @@ static void map_checks(double vmax, const hd_track *tr)
         hd_error err;
         if (hd_modes_compute(&h.model, &fr, 0, &md, &err) != HD_OK) break;
         double best = INFINITY, target = c->harmonic * hd_track_fe(&h, c->t);
-        for (int j = 0; j < md.n[c->field]; j++) best = fmin(best, fabs(md.f[c->field][j] - target) / target);
-        worst = fmax(worst, best);
+        for (int j = 0; j < md.n[c->field]; j++) best = fmin(best, fabs(md.f[c->field][j] - target));
+        const hd_veering *z = zone_of(tr, c);
+        if (z) worst_zone = fmax(worst_zone, best / z->gap), nz++;  /* within half the gap of an eigenvalue */
+        else worst = fmax(worst, best / target);
+        lateral += c->field == HD_FIELD_Y;
         n++;
         hd_modes_free(&md);
     }
-    CHECK(n == tr->n_cross && n > 20 && worst < 1e-4,
-          "V_max = %5.2f m/s: %d predicted crossings, each a natural frequency equal to h f_e at its time "
-          "(worst mismatch %.1e)", vmax, n, worst);
+    CHECK(n == tr->n_cross && n > 20 && lateral > 20 && worst < 5e-5 && worst_zone <= 0.5,
+          "V_max = %5.2f m/s: %d predicted crossings (%d lateral), each a natural frequency equal to h f_e at its "
+          "time: worst mismatch %.1e; %d in the uncoupled stretch of a crossed veering, there within %.2f of its gap",
+          vmax, n, lateral, worst, nz, worst_zone);
     hd_hoist_free(&h);
 }
 
