@@ -31,13 +31,17 @@ static int check_case(const char *what, double l, double m, double k, int N, dou
     return 0;
 }
 
+/* README: the first three within 0.025 %; a small margin. The light car at 853 m is the
+ * worst case (0.023 %). */
+#define TOL 3e-4
+
 int main(void)
 {
     /* a stiff guide: the lateral body is held by a spring far stiffer than the rope */
-    if (check_case("stiff guide", 853, 61000, 1e12, 8, 0.01)) return 1;
-    if (check_case("stiff guide", 200, 61000, 1e12, 8, 0.01)) return 1;
-    if (check_case("stiff guide, light car", 853, 3000, 1e12, 8, 0.01)) return 1;
+    if (check_case("stiff guide", 853, 61000, 1e12, 8, TOL)) return 1;
+    if (check_case("stiff guide", 200, 61000, 1e12, 8, TOL)) return 1;
+    if (check_case("stiff guide, light car", 853, 3000, 1e12, 8, TOL)) return 1;
     /* the paper's guide k_c = 2.1e5 N/m with the 61 t conveyance */
-    if (check_case("guide k_c = 2.1e5", 853, 61000, 2.1e5, 8, 0.01)) return 1;
+    if (check_case("guide k_c = 2.1e5", 853, 61000, 2.1e5, 8, TOL)) return 1;
     return tu_finish();
 }

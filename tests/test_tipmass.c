@@ -1,11 +1,15 @@
 /* A single rod fixed at the top with a tip mass (a test-only model through the library API)
- * against the roots of beta tan(beta) = rho l / m (MODEL.md 11). */
+ * against the roots of beta tan(beta) = rho l / m (tests/ref). The tolerance is the README's
+ * "first two within 0.0001 %" with a small margin: a 0.01 % change of the density or of EA
+ * (5e-5 in frequency) fails it. */
 #include <stdio.h>
 
 #include "fixtures.h"
 #include "hd_modes.h"
 #include "hd_ref.h"
 #include "test_util.h"
+
+#define TOL 1.5e-6
 
 int main(void)
 {
@@ -24,7 +28,7 @@ int main(void)
         hd_ref_tipmass_roots(ratios[i], 2, beta);
         for (int k = 0; k < 2; k++) {
             double exact = beta[k] * c / (2 * M_PI * fx.l), f = md.f[HD_FIELD_U][k];
-            CHECK(tu_rel(f, exact) < 0.002, "rho l / m = %4.1f: f%d = %.6f Hz, exact %.6f (beta = %.6f), error %.5f %%",
+            CHECK(tu_rel(f, exact) < TOL, "rho l / m = %4.1f: f%d = %.7f Hz, exact %.7f (beta = %.6f), error %.5f %%",
                   ratios[i], k + 1, f, exact, beta[k], 100 * tu_rel(f, exact));
         }
         hd_modes_free(&md);

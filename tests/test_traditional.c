@@ -57,6 +57,10 @@ static void structure(const hd_hoist *h)
     CHECK(worst < 1e-9, "the conveyance masses are m_c + rho l_comp(t) along the trip (largest difference %.1e kg)", worst);
 }
 
+/* README and docs/modes.md: within 0.001 % (the 30 m rope with a 61 t car at the end of the
+ * trip is the worst); a small margin */
+#define TOL 1.2e-5
+
 static void frequencies(const hd_hoist *h, const hd_hoist *ht)
 {
     static const double l1s[5] = {853, 600, 441.5, 200, 30};
@@ -82,15 +86,15 @@ static void frequencies(const hd_hoist *h, const hd_hoist *ht)
             lok = lok && tu_rel(loop[k], ex[k]) < 1e-9;
             higher = fmin(higher, f[k] / ft[k]);
         }
-        CHECK(e[0] < 0.005 && e[1] < 0.005 && e[2] < 0.005 && e[3] < 0.005,
+        CHECK(e[0] < TOL && e[1] < TOL && e[2] < TOL && e[3] < TOL,
               "traditional, l1 = %5.1f m (lumped %.1f t and %.1f t): %.5f %.5f %.5f %.5f Hz vs tip-mass roots "
-              "%.5f %.5f %.5f %.5f, errors %.4f %.4f %.4f %.4f %%", l1s[p], m1 / 1e3, m2 / 1e3, f[0], f[1], f[2], f[3],
+              "%.5f %.5f %.5f %.5f, errors %.5f %.5f %.5f %.5f %%", l1s[p], m1 / 1e3, m2 / 1e3, f[0], f[1], f[2], f[3],
               ex[0], ex[1], ex[2], ex[3], 100 * e[0], 100 * e[1], 100 * e[2], 100 * e[3]);
         CHECK(lok, "  the exact loop solver without pulley gives the same roots");
         CHECK(higher >= 1, "  higher than the tensioned system's %.5f %.5f %.5f %.5f Hz (smallest ratio %.4f)", ft[0],
               ft[1], ft[2], ft[3], higher);
     }
-    printf("  worst error over the five positions: %.4f %%\n", 100 * worst);
+    CHECK(worst < TOL, "worst error over the five positions: %.5f %% (README, docs/modes.md: 0.001 %%)", 100 * worst);
 }
 
 static void along(const hd_hoist *h)
