@@ -437,7 +437,7 @@ static int write_along(const char *dir, const modes_args *a, hd_track *const *tr
     for (int hm = 1; hm <= a->harmonics; hm++)
         if (hm == 1) fprintf(f, ",fe_Hz");
         else fprintf(f, ",fe_x%d_Hz", hm);
-    fprintf(f, ",U_carried_Hz,Y_carried_Hz\n");
+    fprintf(f, ",carried_U_Hz,carried_Y_Hz\n");
     fprintf(af[1].f, "vmax_m_s,t_s,l1_m,mode,harmonic,f_Hz,sweep_Hz_s,excitation,phase,carried\n");
     fprintf(af[2].f, "vmax_m_s,t_s,l1_m,mode_lo,mode_hi,gap_Hz,rate_Hz_s,p_cross,families\n");
     for (int v = 0; v < a->n_vmax; v++) {

@@ -6,7 +6,7 @@
 # Optional: ymax_u, ymax_y (Hz) set the vertical ranges.
 # Writes DIR/modes.png: the longitudinal (top) and lateral (bottom) mode families with the
 # excitation f_e = v / (2 pi R_d) and its harmonics; the predicted resonances (crossings) are
-# the circles. With one V_max every family has its colour and the harmonics are dashed; with
+# the circles (filled: beyond what the model's resolution carries, the grey line). With one V_max every family has its colour and the harmonics are dashed; with
 # several, every V_max has its colour (families solid, f_e dashed), as in the paper's Fig. 25.
 if (!exists("dir")) dir = "out"
 fa = dir."/modes_along.csv"
@@ -24,7 +24,7 @@ nH = int(system("head -n 1 ".fa." | tr ',' '\\n' | grep -c '^fe'"))
 # climb to hundreds of Hz on the short rope); override with ymax_u / ymax_y
 stats fa using (column(4 + nU + nY + nH)) nooutput
 if (!exists("ymax_u")) ymax_u = 1.25 * STATS_max
-if (!exists("ymax_y")) ymax_y = 0.6
+if (!exists("ymax_y")) ymax_y = ymax_u
 sel(v, x) = abs(column("vmax_m_s") - v) < 1e-9 * (1 + abs(v)) ? x : NaN
 isfield(c) = strcol("mode")[1:1] eq c
 set terminal pngcairo size 1400,1100 font "DejaVu Sans,11"
@@ -33,7 +33,7 @@ set multiplot layout 2,1 title "hoistdyn modes --along: ".dir
 set grid
 set key outside right top
 set xlabel "t [s]"
-# columns: vmax,t,s,l1, then U1..UnU, Y1..YnY, fe, fe_x2, ...
+# columns: vmax,t,s,l1, then U1..UnU, Y1..YnY, fe, fe_x2, ..., carried_U_Hz, carried_Y_Hz
 cU(k) = 4 + k
 cY(k) = 4 + nU + k
 cH(h) = 4 + nU + nY + h
@@ -44,11 +44,16 @@ do for [pass = 1:2] {
     if (pass == 1) { set yrange [0:ymax_u] } else { set yrange [0:ymax_y] }
     if (nv == 1) {
         v = real(word(vmax, 1))
-        plot for [k = 1:nf] fa using "t_s":(sel(v, column(pass == 1 ? cU(k) : cY(k)))) with lines lw 2 title fld.k, \
+        plot for [k = 1:nf] fa using "t_s":(sel(v, column(pass == 1 ? cU(k) : cY(k)))) with lines lw 2 \
+                 title (nf <= 12 ? fld.k : ""), \
              for [h = 1:nH] fa using "t_s":(sel(v, column(cH(h)))) with lines dt 1+h lw 1.5 lc "black" \
                  title (h == 1 ? "f_e" : sprintf("%d f_e", h)), \
-             fc using "t_s":(sel(v, isfield(fld) ? column("f_Hz") : NaN)) with points pt 6 ps 1.8 lw 2 lc "red" \
-                 title "crossing (resonance)"
+             fa using "t_s":(sel(v, column(pass == 1 ? "carried_U_Hz" : "carried_Y_Hz"))) with lines lw 5 lc rgb "#404040" \
+                 title "carried (1 %)", \
+             fc using "t_s":(sel(v, isfield(fld) && strcol("carried") eq "yes" ? column("f_Hz") : NaN)) \
+                 with points pt 6 ps 1.8 lw 2 lc "red" title "crossing (resonance)", \
+             fc using "t_s":(sel(v, isfield(fld) && strcol("carried") eq "no" ? column("f_Hz") : NaN)) \
+                 with points pt 7 ps 1.2 lc "red" title "crossing, not carried"
     } else {
         plot for [ik = 0:nv * nf - 1] fa using "t_s":(sel(real(word(vmax, ik / nf + 1)), \
                  column(pass == 1 ? cU(ik % nf + 1) : cY(ik % nf + 1)))) \
