@@ -11,6 +11,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <time.h>
+
 #include "hd_modes_track.h"
 #include "hd_run.h"
 
@@ -36,21 +38,47 @@ static void die(const char *what, const hd_error *err)
     exit(1);
 }
 
-/* Median wall time of hd_track_along over `repeat` runs; the last result in *out. */
-static double time_along(const hd_hoist *h, int samples, int repeat, hd_track *out)
+static double cpu_time(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* Median wall and CPU time of hd_track_along over `repeat` runs (families: n per field, 0
+ * every family the excitation reaches; harmonics); the last result in *out. */
+static double time_along(const hd_hoist *h, int samples, int n, int harmonics, int repeat, hd_track *out,
+                         double *cpu)
 {
     hd_track_opts o;
     hd_track_default_opts(&o);
-    o.samples = samples;
-    double w[MAX_REPEAT];
+    o.samples = samples, o.n[0] = o.n[1] = n, o.harmonics = harmonics;
+    double w[MAX_REPEAT], c[MAX_REPEAT];
     hd_error err;
     for (int r = 0; r < repeat; r++) {
-        double t0 = hd_wall_time();
+        double t0 = hd_wall_time(), c0 = cpu_time();
         if (hd_track_along(h, &o, out, &err) != HD_OK) die("along the trip", &err);
-        w[r] = hd_wall_time() - t0;
+        w[r] = hd_wall_time() - t0, c[r] = cpu_time() - c0;
         if (r + 1 < repeat) hd_track_free(out);
     }
+    if (cpu) *cpu = median(c, repeat);
     return median(w, repeat);
+}
+
+static int not_carried(const hd_track *tr, int field, int harmonic)
+{
+    int n = 0;
+    for (int i = 0; i < tr->n_cross; i++)
+        n += tr->cross[i].field == field && (harmonic == 0 || tr->cross[i].harmonic == harmonic) && !tr->cross[i].carried;
+    return n;
+}
+
+static int crossings(const hd_track *tr, int field, int harmonic)
+{
+    int n = 0;
+    for (int i = 0; i < tr->n_cross; i++)
+        n += tr->cross[i].field == field && (harmonic == 0 || tr->cross[i].harmonic == harmonic);
+    return n;
 }
 
 static double time_trip(const hd_hoist *h, int repeat)
@@ -66,11 +94,11 @@ static double time_trip(const hd_hoist *h, int repeat)
     return median(w, repeat);
 }
 
-static hd_hoist *build(int N, int traditional)
+static hd_hoist *build(int N_u, int N_y, int traditional)
 {
     hd_scenario sc;
     hd_scenario_default(&sc);
-    sc.N_u = sc.N_y = N;
+    sc.N_u = N_u, sc.N_y = N_y;
     if (traditional) sc.variant = HD_VARIANT_TRADITIONAL;
     hd_hoist *h = malloc(sizeof *h);
     hd_error err;
@@ -101,16 +129,16 @@ int main(int argc, char **argv)
     printf("bench_modes: medians of %d runs; BLAS threads: %s\n\n", repeat,
            threads ? "the library's default" : openblas_set_num_threads ? "1 (OpenBLAS)" : "not OpenBLAS, unchanged");
 
-    hd_hoist *h = build(8, 0);
+    hd_hoist *h = build(8, 8, 0);
     double trip = time_trip(h, repeat < 3 ? repeat : 3);
-    printf("one trip simulation, tensioned, default N = 8 (n_q = %d): %.3f s wall\n\n", h->model.n_q, trip);
-    printf("modes along the trip, tensioned, N = 8, 6 + 6 families, 3 harmonics\n");
+    printf("one trip simulation, tensioned, N_u = N_y = 8 (n_q = %d): %.3f s wall\n\n", h->model.n_q, trip);
+    printf("modes along the trip, tensioned, N = 8, the lowest 6 + 6 families, 3 harmonics\n");
     printf("%8s %10s %10s %8s %12s %12s %10s\n", "samples", "wall_s", "analyses", "kept", "ms/analysis", "crossings",
            "vs trip");
     static const int samples[] = {50, 200, 800};
     for (size_t i = 0; i < sizeof samples / sizeof *samples; i++) {
         hd_track tr;
-        double w = time_along(h, samples[i], repeat, &tr);
+        double w = time_along(h, samples[i], 6, 3, repeat, &tr, NULL);
         printf("%8d %10.4f %10ld %8d %12.3f %12d %9.1f%%\n", samples[i], w, tr.n_analyses, tr.n_points,
                1e3 * w / tr.n_analyses, tr.n_cross, 100 * w / trip);
         hd_track_free(&tr);
@@ -118,13 +146,32 @@ int main(int argc, char **argv)
     hd_hoist_free(h);
     free(h);
 
-    printf("\nmodes along the trip with 200 samples versus model size\n");
+    /* the default: every family the excitation and its harmonics reach, versus the lateral
+     * resolution (the larger models once: a run takes seconds) */
+    printf("\nmodes along the trip, 200 samples, every family the excitation reaches, versus N_y (N_u = 8)\n");
+    printf("%4s %2s %7s %9s %9s %9s %8s %10s %12s %12s\n", "N_y", "H", "n_q", "families", "wall_s", "cpu_s",
+           "analyses", "ms/anal.", "Y crossings", "not carried");
+    static const int nys[] = {8, 16, 32, 40, 48};
+    for (size_t i = 0; i < sizeof nys / sizeof *nys; i++)
+        for (int H = 1; H <= 3; H += 2) {
+            hd_hoist *hn = build(8, nys[i], 0);
+            hd_track tr;
+            double cpu, w = time_along(hn, 200, 0, H, nys[i] >= 32 ? 1 : repeat, &tr, &cpu);
+            printf("%4d %2d %7d %4d + %-3d %9.3f %9.3f %8ld %10.3f %12d %12d\n", nys[i], H, hn->model.n_q, tr.n[0],
+                   tr.n[1], w, cpu, tr.n_analyses, 1e3 * cpu / tr.n_analyses, crossings(&tr, 1, 0),
+                   not_carried(&tr, 1, 0));
+            hd_track_free(&tr);
+            hd_hoist_free(hn);
+            free(hn);
+        }
+
+    printf("\nmodes along the trip with 200 samples, the lowest 6 + 6 families, versus model size\n");
     printf("%10s %4s %6s %10s %10s %12s\n", "variant", "N", "n_q", "wall_s", "analyses", "ms/analysis");
     for (int trad = 0; trad < 2; trad++)
         for (int N = 4; N <= 16; N *= 2) {
-            hd_hoist *hn = build(N, trad);
+            hd_hoist *hn = build(N, N, trad);
             hd_track tr;
-            double w = time_along(hn, 200, repeat, &tr);
+            double w = time_along(hn, 200, 6, 3, repeat, &tr, NULL);
             printf("%10s %4d %6d %10.4f %10ld %12.3f\n", trad ? "tradition." : "tensioned", N, hn->model.n_q, w,
                    tr.n_analyses, 1e3 * w / tr.n_analyses);
             hd_track_free(&tr);

@@ -1,5 +1,5 @@
 /* hd_modes_track.h - natural frequencies along the trip and the predicted resonances
- * (MODEL.md 9; the paper's Figures 3 and 25).
+ * (docs/modes.md; the paper's Figures 3 and 25).
  *
  * The frozen modal analysis of hd_modes.h is repeated along the trip. The eigen-solver
  * returns each instant's frequencies sorted, which says nothing about which curve is which:

@@ -1,5 +1,5 @@
 /* Lateral frequencies of a hanging section (tension growing linearly upwards from the
- * conveyance) against the Bessel solution (MODEL.md 11): with a stiff guide (pinned tip)
+ * conveyance) against the Bessel solution (tests/ref): with a stiff guide (pinned tip)
  * and with the real guide spring k_c and conveyance mass. */
 #include <stdio.h>
 

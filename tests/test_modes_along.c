@@ -1,13 +1,15 @@
 /* Natural frequencies along the trip (hd_modes_track.h):
  * 1. the first four longitudinal frequencies of the tensioned loop at l1 = 853, 600, 441.5,
- *    200 and 30 m against the exact dynamic-stiffness solution (MODEL.md 11; at 441.5 m the
- *    loop is symmetric and the first two are 0.7 % apart), through both solvers;
+ *    200 and 30 m against the exact dynamic-stiffness solution (tests/ref; at 441.5 m the
+ *    loop is symmetric and the first two are 0.7 % apart), all modes and the lowest four;
  * 2. the first three lateral frequencies at two positions against a fine lumped-mass finite
  *    element model of the strings written here (drum - lifting rope - car on its guide -
- *    compensating rope - pulley, tension from MODEL.md 5, per side);
+ *    compensating rope - pulley, quasi-static tension of docs/model.md, per side) and, at
+ *    N_y = 40, every mode below what the model says it carries;
  * 3. the families along a dense sample: no family jumps by more than the spacing of the
  *    curves, shapes stay matched (MAC), the sides' fundamentals pass through each other at
- *    mid-trip by shape, and the predicted crossings do not depend on the sampling. */
+ *    mid-trip by shape, and the predicted crossings do not depend on the sampling; by default
+ *    every family below the excitation's highest harmonic is followed. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -22,6 +24,8 @@
 /* the accuracies docs/modes.md and the README claim, with a small margin */
 #define TOL_U 1.5e-6      /* the loop's first four longitudinal frequencies: 0.0001 % */
 #define TOL_Y3 2e-3       /* the first three lateral ones at N_y = 8: up to 0.17 % */
+#define TOL_Y40 2e-3      /* every carried lateral mode at N_y = 40: up to 0.16 % (the rule's
+                             promise is HD_MODES_CARRY_TOL, 1 %, for N_y = 8 to 48) */
 
 /* ---- 1. longitudinal, exact ------------------------------------------------------------ */
 
@@ -142,7 +146,7 @@ static void lateral(const hd_hoist *h)
             CHECK(0, "modal analysis: %s", err.msg);
             return;
         }
-        /* MODEL.md 5: below each car hangs its compensating rope and half the pulley's load */
+        /* docs/model.md: below each car hangs its compensating rope and half the pulley's load */
         double ref[6], coarse[6];
         string_side(l[0], l[1], rho, g, sc->m_c1, sc->k_c, sc->m_c1 * g + rho * g * l[1] + T_p, T_p, 4000, 3, ref);
         string_side(l[3], l[2], rho, g, sc->m_c2, sc->k_c, sc->m_c2 * g + rho * g * l[2] + T_p, T_p, 4000, 3, ref + 3);
@@ -232,7 +236,8 @@ static void lateral_higher(void)
         worst_all = fmax(worst_all, worst), carried_all += carried;
         hd_modes_free(&md);
     }
-    printf("  lateral, N_y = 40: %d carried modes at four positions, worst %.4f %%\n", carried_all, 100 * worst_all);
+    CHECK(worst_all < TOL_Y40, "lateral, N_y = 40: %d carried modes at four positions, worst %.3f %% (docs/modes.md: "
+          "0.16 %%)", carried_all, 100 * worst_all);
     hd_hoist_free(h);
     free(h);
 }

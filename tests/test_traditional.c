@@ -1,4 +1,4 @@
-/* The traditional system (MODEL.md 1 and 5): no pulley, the compensating rope lumped onto
+/* The traditional system (docs/model.md, Traditional variant): no pulley, the compensating rope lumped onto
  * each conveyance as the time-varying mass rho l_comp(t).
  * 1. system.variant=traditional by --set builds two sections and four bodies, and the
  *    conveyance masses follow m_c + rho l_comp(t) along the trip;
