@@ -385,7 +385,8 @@ hd_status hd_modes_ws_solve(hd_modes_ws *ws, const hd_frame *fr, hd_field field,
     int next[MAX_COMP] = {0}, n = 0;
     out->f[F] = malloc((size_t)total * sizeof(double) + 1);
     out->shape[F] = calloc((size_t)total * nq + 1, sizeof(double));
-    if (!out->f[F] || !out->shape[F]) {
+    out->part[F] = malloc((size_t)total * sizeof(int) + 1);
+    if (!out->f[F] || !out->shape[F] || !out->part[F]) {
         hd_modes_free(out);
         return hd_error_set(err, HD_ESYSTEM, "out of memory in the modal analysis");
     }
@@ -400,12 +401,19 @@ hd_status hd_modes_ws_solve(hd_modes_ws *ws, const hd_frame *fr, hd_field field,
         double w = c->w[next[best]];
         if (n >= n_want && !(w <= w_cap)) break;
         out->f[F][n] = sqrt(fabs(w)) / (2 * M_PI);
+        out->part[F][n] = best;
         for (int i = 0; i < c->nf; i++)
             out->shape[F][(size_t)n * nq + c->idx[i]] = c->S[(size_t)next[best] * c->nf + i];
         next[best]++, n++;
     }
     out->n[F] = n;
     return HD_OK;
+}
+
+int hd_modes_ws_part(const hd_modes_ws *ws, int p, const int **idx)
+{
+    *idx = ws->c[p].idx;
+    return ws->c[p].nf;
 }
 
 hd_status hd_modes_compute(const hd_model *m, const hd_frame *fr, int want_shapes, hd_modes *out,
@@ -421,6 +429,7 @@ hd_status hd_modes_compute(const hd_model *m, const hd_frame *fr, int want_shape
         if (st != HD_OK) break;
         out->n[F] = part.n[F], out->f[F] = part.f[F], part.f[F] = NULL;
         if (want_shapes) out->shape[F] = part.shape[F], part.shape[F] = NULL;
+        out->part[F] = part.part[F], part.part[F] = NULL;
         hd_modes_free(&part);
     }
     hd_modes_ws_free(ws);
@@ -433,6 +442,7 @@ void hd_modes_free(hd_modes *md)
     for (int k = 0; k < 2; k++) {
         free(md->f[k]);
         free(md->shape[k]);
+        free(md->part[k]);
     }
     memset(md, 0, sizeof *md);
 }

@@ -18,6 +18,7 @@ typedef struct {
     int n[2];            /* modes per family: [HD_FIELD_U] longitudinal, [HD_FIELD_Y] lateral */
     double *f[2];        /* natural frequencies [Hz], ascending */
     double *shape[2];    /* optional: n[k] mode shapes as full coordinate vectors (n_q each) */
+    int *part[2];        /* the independent part each mode lives in (hd_modes_ws_part) */
     int n_q;
 } hd_modes;
 
@@ -65,5 +66,9 @@ void hd_modes_ws_free(hd_modes_ws *ws);
  * not NULL it receives the frozen frame. */
 hd_status hd_modes_ws_solve(hd_modes_ws *ws, const hd_frame *fr, hd_field field, int n_want, double f_cap,
                             hd_modes *out, hd_frame *frozen, hd_error *err);
+
+/* The coordinates of independent part p (a mode's out->part): their number, *idx the list.
+ * A mode's shape is zero outside its part. */
+int hd_modes_ws_part(const hd_modes_ws *ws, int p, const int **idx);
 
 #endif

@@ -55,8 +55,9 @@ typedef struct {
     /* the current branches: shapes (nb x nq, M-normalised), frequencies at time t, alive */
     double t, *shape, *f;
     char *alive;
+    int *bpart;             /* the independent part (hd_modes_ws_part) each branch lives in */
     /* scratch */
-    double *G, *MG, *pp, *mac, *newS, *tmp, *bf;
+    double *G, *MG, *pp, *mac, *newS, *tmp, *bf, *Sc;
     int *col, *al;
     /* kept analyses (the record) */
     int nrec, cap;
@@ -202,7 +203,31 @@ static double match(tracker *tk, const hd_modes *md, const hd_frame *fr)
     if (mm < na) return 0;  /* cannot happen: the solver returns 2 MARGIN more */
     hd_modes_mass_times_n(tk->m, fr, na, tk->G, tk->MG);
     for (int a = 0; a < na; a++) tk->pp[a] = dot(tk->G + (size_t)a * nq, tk->MG + (size_t)a * nq, nq);
-    hd_modes_gram(nq, na, mm, tk->MG, S, tk->mac); /* mac[a * mm + j] = (M g_a) . s_j */
+    /* mac[a * mm + j] = (M g_a) . s_j, only within a part (the shapes of different parts have
+     * disjoint supports): per part on its own coordinates */
+    memset(tk->mac, 0, (size_t)na * mm * sizeof(double));
+    int *rows = tk->col + tk->nb, *cols = rows + tk->nb; /* col holds nb + nb + n_q ints */
+    for (int a0 = 0; a0 < na; a0++) {
+        int p = tk->bpart[tk->al[a0]], nr = 0, nc = 0, seen = 0;
+        for (int a = 0; a < a0 && !seen; a++) seen = tk->bpart[tk->al[a]] == p;
+        if (seen) continue;  /* part done */
+        const int *idx;
+        int nf = hd_modes_ws_part(tk->ws, p, &idx);
+        for (int a = a0; a < na; a++)
+            if (tk->bpart[tk->al[a]] == p) {
+                for (int i = 0; i < nf; i++) tk->G[(size_t)nr * nf + i] = tk->MG[(size_t)a * nq + idx[i]];
+                rows[nr++] = a;
+            }
+        for (int j = 0; j < mm; j++)
+            if (md->part[tk->F][j] == p) {
+                for (int i = 0; i < nf; i++) tk->Sc[(size_t)nc * nf + i] = S[(size_t)j * nq + idx[i]];
+                cols[nc++] = j;
+            }
+        if (nc == 0) continue;
+        hd_modes_gram(nf, nr, nc, tk->G, tk->Sc, tk->newS);
+        for (int r = 0; r < nr; r++)
+            for (int c = 0; c < nc; c++) tk->mac[(size_t)rows[r] * mm + cols[c]] = tk->newS[(size_t)r * nc + c];
+    }
     for (int a = 0; a < na; a++) {
         double *row = tk->mac + (size_t)a * mm;
         for (int j = 0; j < mm; j++) row[j] = tk->pp[a] > 0 ? fmin(row[j] * row[j] / tk->pp[a], 1.0) : 0;
@@ -215,15 +240,29 @@ static double match(tracker *tk, const hd_modes *md, const hd_frame *fr)
             j = j1;
         }
     }
+    /* the assignment decomposes into one per part (no MAC across parts), which is cheaper:
+     * O(n^2 m) each */
     double *cost = tk->newS;  /* free until accept() */
-    int *col = (int *)tk->tmp; /* tmp holds n_q >= na doubles */
-    for (size_t i = 0; i < (size_t)na * mm; i++) cost[i] = 1 - tk->mac[i];
-    if (hungarian(na, mm, cost, col) != 0) return -1;
+    int *sub = (int *)tk->tmp; /* tmp holds n_q >= na doubles */
     double worst = 1;
-    for (int a = 0; a < na; a++) {
-        double c = tk->mac[(size_t)a * mm + col[a]];
-        tk->col[tk->al[a]] = col[a];
-        if (c < worst) worst = c;
+    for (int a0 = 0; a0 < na; a0++) {
+        int p = tk->bpart[tk->al[a0]], nr = 0, nc = 0, seen = 0;
+        for (int a = 0; a < a0 && !seen; a++) seen = tk->bpart[tk->al[a]] == p;
+        if (seen) continue;
+        for (int a = a0; a < na; a++)
+            if (tk->bpart[tk->al[a]] == p) rows[nr++] = a;
+        for (int j = 0; j < mm; j++)
+            if (md->part[tk->F][j] == p) cols[nc++] = j;
+        if (nc < nr) return 0;  /* not enough candidates in this part: a shorter step has */
+        for (int r = 0; r < nr; r++)
+            for (int c = 0; c < nc; c++) cost[(size_t)r * nc + c] = 1 - tk->mac[(size_t)rows[r] * mm + cols[c]];
+        if (hungarian(nr, nc, cost, sub) != 0) return -1;
+        for (int r = 0; r < nr; r++) {
+            int j = cols[sub[r]];
+            double c = tk->mac[(size_t)rows[r] * mm + j];
+            tk->col[tk->al[rows[r]]] = j;
+            if (c < worst) worst = c;
+        }
     }
     return worst;
 }
@@ -271,7 +310,7 @@ static void accept(tracker *tk, const hd_modes *md, const hd_frame *fr)
             continue;
         }
         int k = tk->nt++;
-        tk->alive[k] = 1, tk->f[k] = md->f[tk->F][j];
+        tk->alive[k] = 1, tk->f[k] = md->f[tk->F][j], tk->bpart[k] = md->part[tk->F][j];
         memcpy(tk->shape + (size_t)k * nq, S + (size_t)j * nq, (size_t)nq * sizeof(double));
     }
 }
@@ -349,7 +388,8 @@ static hd_status load_branches(tracker *tk, int r, hd_error *err)
         double want = row[k], best = INFINITY;
         int jb = 0;
         for (int j = 0; j < mm; j++)
-            if (!used[j] && fabs(md.f[tk->F][j] - want) < best) best = fabs(md.f[tk->F][j] - want), jb = j;
+            if (!used[j] && md.part[tk->F][j] == tk->bpart[k] && fabs(md.f[tk->F][j] - want) < best)
+                best = fabs(md.f[tk->F][j] - want), jb = j;
         used[jb] = 1;
         memcpy(tk->shape + (size_t)k * nq, md.shape[tk->F] + (size_t)jb * nq, (size_t)nq * sizeof(double));
     }
@@ -621,7 +661,7 @@ static hd_status find_crossings(tracker *tk, int n, int harmonics, double tol, h
 
 static void tracker_free(tracker *tk)
 {
-    free(tk->shape), free(tk->f), free(tk->alive), free(tk->col), free(tk->al), free(tk->rf), free(tk->rperm);
+    free(tk->shape), free(tk->f), free(tk->alive), free(tk->col), free(tk->bpart), free(tk->Sc), free(tk->al), free(tk->rf), free(tk->rperm);
     free(tk->FR), free(tk->G), free(tk->MG), free(tk->pp), free(tk->mac), free(tk->newS), free(tk->tmp), free(tk->bf);
     free(tk->rt), free(tk->rout), free(tk->vr);
     memset(tk, 0, sizeof *tk);
@@ -672,7 +712,9 @@ static hd_status tracker_init(tracker *tk, const hd_hoist *h, hd_modes_ws *ws, i
     tk->shape = malloc(nb * nq * sizeof(double));
     tk->f = malloc(nb * sizeof(double));
     tk->alive = calloc(nb, 1);
-    tk->col = malloc(nb * sizeof(int));
+    tk->col = malloc((2 * nb + nq) * sizeof(int));
+    tk->bpart = malloc(nb * sizeof(int));
+    tk->Sc = malloc(nq * nq * sizeof(double));
     tk->al = malloc(nb * sizeof(int));
     tk->G = malloc(nb * nq * sizeof(double));
     tk->MG = malloc(nb * nq * sizeof(double));
@@ -681,7 +723,7 @@ static hd_status tracker_init(tracker *tk, const hd_hoist *h, hd_modes_ws *ws, i
     tk->newS = malloc((nb + nq) * nq * sizeof(double));
     tk->tmp = malloc(nq * sizeof(double));
     tk->bf = malloc(nb * sizeof(double));
-    if (avail < 1 || !tk->shape || !tk->f || !tk->alive || !tk->col || !tk->al || !tk->G || !tk->MG || !tk->pp ||
+    if (avail < 1 || !tk->shape || !tk->f || !tk->alive || !tk->col || !tk->bpart || !tk->Sc || !tk->al || !tk->G || !tk->MG || !tk->pp ||
         !tk->mac || !tk->newS || !tk->tmp || !tk->bf) {
         hd_modes_free(&md);
         return hd_error_set(err, avail < 1 ? HD_EINPUT : HD_ESYSTEM, "no %s modes to follow",
@@ -690,6 +732,7 @@ static hd_status tracker_init(tracker *tk, const hd_hoist *h, hd_modes_ws *ws, i
     tk->nt = nt0;
     memcpy(tk->shape, md.shape[F], (size_t)nt0 * nq * sizeof(double));
     memcpy(tk->f, md.f[F], (size_t)nt0 * sizeof(double));
+    memcpy(tk->bpart, md.part[F], (size_t)nt0 * sizeof(int));
     memset(tk->alive, 1, (size_t)nt0);
     hd_modes_free(&md);
     return record(tk, 0, err);
