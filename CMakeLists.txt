@@ -42,6 +42,7 @@ add_subdirectory(backends)
 add_subdirectory(ode_plugin)
 add_subdirectory(bullet_plugin)
 add_subdirectory(analysis)
+add_subdirectory(report)
 add_subdirectory(cli)
 
 enable_testing()

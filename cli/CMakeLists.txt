@@ -1,2 +1,2 @@
-add_executable(hoistdyn main.c cli_common.c cmd_run.c cmd_modes.c cmd_backends.c cmd_compare.c cmd_analyze.c cmd_sweep.c)
-target_link_libraries(hoistdyn hoistdyn_core hoistdyn_backends hoistdyn_analysis)
+add_executable(hoistdyn main.c cli_common.c cmd_run.c cmd_modes.c cmd_backends.c cmd_compare.c cmd_analyze.c cmd_sweep.c cmd_report.c cmd_study.c)
+target_link_libraries(hoistdyn hoistdyn_core hoistdyn_backends hoistdyn_analysis hoistdyn_report)

@@ -2,11 +2,18 @@
 #ifndef COMMANDS_H
 #define COMMANDS_H
 
+#include "hd_report.h"
+
 int cmd_run(int argc, char **argv);
 int cmd_modes(int argc, char **argv);
 int cmd_backends(int argc, char **argv);
 int cmd_compare(int argc, char **argv);
 int cmd_analyze(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
+int cmd_report(int argc, char **argv);
+int cmd_study(int argc, char **argv);
+
+/* Writes dir/report.html (cmd_report.c, used by cmd_study.c too); an exit status. */
+int report_write(const char *dir, const hd_report_opts *o, int quiet);
 
 #endif

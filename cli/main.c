@@ -19,7 +19,9 @@ static void usage(FILE *f)
             "  compare  one scenario on several backends against the native DAE, with orders\n"
             "  analyze  spectra, wavelet scalograms, envelopes, dangerous sections, Q and S of a run\n"
             "  sweep    one scenario key over a list or range of values, every run analysed, one\n"
-            "           CSV row per value (the paper's damping sweep, benchmark campaigns)\n\n"
+            "           CSV row per value (the paper's damping sweep, benchmark campaigns)\n"
+            "  report   one self-contained HTML page of a run, sweep or study folder\n"
+            "  study    every study of the paper (study paper), the claims checked, the reports\n\n"
             "  hoistdyn COMMAND --help   options of a command\n"
             "  hoistdyn --version        version\n");
 }
@@ -49,6 +51,8 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "compare")) return cmd_compare(argc - 1, argv + 1);
     if (!strcmp(cmd, "analyze")) return cmd_analyze(argc - 1, argv + 1);
     if (!strcmp(cmd, "sweep")) return cmd_sweep(argc - 1, argv + 1);
-    fprintf(stderr, "hoistdyn: unknown command '%s' (commands: run, modes, backends, compare, analyze, sweep; see hoistdyn --help)\n", cmd);
+    if (!strcmp(cmd, "report")) return cmd_report(argc - 1, argv + 1);
+    if (!strcmp(cmd, "study")) return cmd_study(argc - 1, argv + 1);
+    fprintf(stderr, "hoistdyn: unknown command '%s' (commands: run, modes, backends, compare, analyze, sweep, report, study; see hoistdyn --help)\n", cmd);
     return EXIT_USAGE;
 }

@@ -1,0 +1,84 @@
+/* hoistdyn report: one self-contained HTML page (DIR/report.html) for a run, sweep or study
+ * folder, figures inline as SVG (docs/report.md). */
+#include <getopt.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli_common.h"
+#include "commands.h"
+#include "hd_report.h"
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "Usage: hoistdyn report DIR [options]\n"
+            "Writes DIR/report.html: one self-contained HTML file (figures inline as SVG, no network)\n"
+            "for a run folder (hoistdyn run), a sweep folder (hoistdyn sweep) or a study folder\n"
+            "(hoistdyn study, or any folder holding run or sweep folders). docs/report.md lists the\n"
+            "figures of each kind.\n\n"
+            "      --linear-power     scalograms in linear normalised power (default: dB)\n"
+            "      --db-range DB      dB shown below the largest power (40)\n"
+            "      --no-modes         leave out the natural frequencies along the trip (a run)\n"
+            "  -q, --quiet            no line on stdout\n"
+            "  -h, --help             this text\n\n"
+            "Exit status: 0 written, 1 writing failed, 2 bad input (not such a folder, malformed files).\n");
+}
+
+int report_write(const char *dir, const hd_report_opts *o, int quiet)
+{
+    hd_strbuf b = {0};
+    hd_error err = {0};
+    if (hd_report_build(dir, o, &b, &err) != HD_OK) {
+        fprintf(stderr, "hoistdyn report: %s\n", err.msg);
+        hd_sb_free(&b);
+        return err.status == HD_EINPUT ? EXIT_USAGE : EXIT_FAILED;
+    }
+    atomic_file af;
+    int rc = EXIT_FAILED;
+    if (atomic_open(&af, dir, "report.html") == 0) {
+        fwrite(b.s, 1, b.len, af.f);
+        if (atomic_commit(&af) == 0) rc = EXIT_OK;
+    }
+    if (rc != EXIT_OK) fprintf(stderr, "hoistdyn report: cannot write %s/report.html\n", dir);
+    else if (!quiet) printf("hoistdyn report: %s/report.html (%s, %.1f kB)\n", dir, hd_report_kind_name(hd_report_kind(dir)), b.len / 1e3);
+    hd_sb_free(&b);
+    return rc;
+}
+
+int cmd_report(int argc, char **argv)
+{
+    enum { O_LINEAR = 256, O_DBRANGE, O_NOMODES };
+    static const struct option opts[] = {{"linear-power", no_argument, NULL, O_LINEAR},
+                                         {"db-range", required_argument, NULL, O_DBRANGE},
+                                         {"no-modes", no_argument, NULL, O_NOMODES},
+                                         {"quiet", no_argument, NULL, 'q'},
+                                         {"help", no_argument, NULL, 'h'},
+                                         {NULL, 0, NULL, 0}};
+    hd_report_opts o;
+    hd_report_default_opts(&o);
+    int quiet = 0, c;
+    while ((c = getopt_long(argc, argv, "qh", opts, NULL)) != -1) {
+        switch (c) {
+        case O_LINEAR: o.db = 0; break;
+        case O_DBRANGE: {
+            char *end;
+            o.db_range = strtod(optarg, &end);
+            if (end == optarg || *end || !(o.db_range > 0) || !isfinite(o.db_range)) {
+                fprintf(stderr, "hoistdyn report: --db-range expects a number of dB > 0, got '%s'\n", optarg);
+                return EXIT_USAGE;
+            }
+            break;
+        }
+        case O_NOMODES: o.modes = 0; break;
+        case 'q': quiet = 1; break;
+        case 'h': usage(stdout); return EXIT_OK;
+        default: usage(stderr); return EXIT_USAGE;
+        }
+    }
+    if (optind != argc - 1) {
+        fprintf(stderr, "hoistdyn report: %s (hoistdyn report DIR; see --help)\n", optind >= argc ? "which folder?" : "one folder only");
+        return EXIT_USAGE;
+    }
+    return report_write(argv[optind], &o, quiet);
+}

@@ -1,0 +1,42 @@
+/* hd_report_parts.h - the sections the report pages are made of (internal to report/). */
+#ifndef HD_REPORT_PARTS_H
+#define HD_REPORT_PARTS_H
+
+#include <cJSON.h>
+
+#include "hd_report.h"
+
+/* A JSON file parsed, or NULL (err says why: unreadable or not JSON). */
+cJSON *hd_read_json(const char *path, hd_error *err);
+int hd_file_exists(const char *path);
+
+/* snprintf for file paths (a path that does not fit is cut; it then names no file). */
+void hd_path(char *buf, size_t size, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
+/* Everything about one run: numbers, time histories, fields, modes, spectra, scalograms,
+ * envelopes and dangerous sections. */
+hd_status hd_report_run_sections(hd_strbuf *b, const char *dir, const hd_report_opts *o, hd_error *err);
+
+/* Every metric of sweep.csv against the swept value. */
+hd_status hd_report_sweep_section(hd_strbuf *b, const char *dir, hd_error *err);
+
+/* Several runs overlaid, with a legend: the time-series columns named in channels (n_channels
+ * of them), or with channels NULL the conveyances, the pulley, lateral and drum tension. */
+hd_status hd_report_overlay_section(hd_strbuf *b, int n, char *const *dirs, char *const *labels, const char *const *channels,
+                                    int n_channels, hd_error *err);
+
+/* The resonance maps written by `hoistdyn modes --along` (modes_along.csv, crossings.csv),
+ * one chart per V_max. */
+hd_status hd_report_modes_section(hd_strbuf *b, const char *dir, hd_error *err);
+
+/* The claims table of claims.json (hd_claims.h). */
+hd_status hd_report_claims_section(hd_strbuf *b, const char *path, hd_error *err);
+
+/* A table of the numbers of a JSON object (nested objects flattened to a.b). */
+void hd_report_json_table(hd_strbuf *b, const cJSON *o, const char *caption);
+
+#endif

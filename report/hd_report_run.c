@@ -1,0 +1,429 @@
+/* hd_report_run.c - the sections of a run's report: the scenario and key numbers, time
+ * histories, the rope fields as colour maps, the natural frequencies along the trip with the
+ * predicted resonances, spectra, scalograms, envelopes and dangerous sections. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hd_analyze.h"
+#include "hd_chart.h"
+#include "hd_html.h"
+#include "hd_modes_track.h"
+#include "hd_report_parts.h"
+#include "hd_rundir.h"
+#include "hd_scenario.h"
+
+#define MAX_COLS_MAP 360   /* time columns of a colour map: one per 2.3 px of the plot */
+
+/* A time-series column scaled into a new array (the charts take plain arrays). */
+static double *column(const hd_rundir *r, const char *name, double scale)
+{
+    int c = hd_csv_find(&r->series, name);
+    if (c < 0) return NULL;
+    double *v = malloc((size_t)r->series.nrow * sizeof *v);
+    for (int k = 0; v && k < r->series.nrow; k++) v[k] = hd_csv_at(&r->series, k, c) * scale;
+    return v;
+}
+
+/* The ends of the acceleration and the start of the deceleration, from the "a" column. */
+static void phases(const hd_rundir *r, double *t_acc_end, double *t_dec)
+{
+    int c = hd_csv_find(&r->series, "a");
+    *t_acc_end = *t_dec = NAN;
+    for (int k = 1; c >= 0 && k < r->series.nrow; k++) {
+        double a0 = hd_csv_at(&r->series, k - 1, c), a1 = hd_csv_at(&r->series, k, c), t = r->t0 + k * r->dt;
+        if (a0 > 0 && a1 <= 0 && isnan(*t_acc_end)) *t_acc_end = t;
+        if (a0 >= 0 && a1 < 0 && isnan(*t_dec)) *t_dec = t;
+    }
+}
+
+typedef struct {
+    const char *col, *name;
+} channel_spec;
+
+/* One time-history chart of up to 4 channels; channels absent from the run are left out. */
+static void history(hd_strbuf *b, const hd_rundir *r, const double *t, const char *title, const char *ylabel, double scale,
+                    const channel_spec *ch, int nch, const hd_vmark *vm, int nvm, const char *caption)
+{
+    hd_series s[4];
+    double *y[4] = {0};
+    int n = 0;
+    for (int k = 0; k < nch && k < 4; k++) {
+        if (!(y[n] = column(r, ch[k].col, scale))) continue;
+        s[n] = (hd_series){ch[k].name, t, y[n], r->series.nrow, 1, 1, HD_STYLE_LINE, k, 0};
+        n++;
+    }
+    if (n) {
+        hd_chart c = hd_chart_init(title, "t [s]", ylabel);
+        c.series = s, c.n_series = n, c.vmark = vm, c.n_vmark = nvm;
+        hd_html_figure_begin(b, 1);
+        hd_chart_svg(b, &c);
+        hd_html_figure_end(b, caption);
+    }
+    for (int k = 0; k < n; k++) free(y[k]);
+}
+
+static void numbers(hd_strbuf *b, const cJSON *rec)
+{
+    hd_html_heading(b, 2, "Scenario and key numbers");
+    const cJSON *sc = cJSON_GetObjectItemCaseSensitive(rec, "scenario");
+    const cJSON *it;
+    hd_sb_puts(b, "<div class=\"tables\"><table><tr><th>quantity</th><th>value</th></tr>\n");
+    const char *top[] = {"backend", "wall_time_s", "real_time_factor"};
+    for (int k = 0; k < 3; k++) {
+        it = cJSON_GetObjectItemCaseSensitive(rec, top[k]);
+        if (cJSON_IsString(it)) hd_sb_printf(b, "<tr><td>%s</td><td>%s</td></tr>\n", top[k], it->valuestring);
+        if (cJSON_IsNumber(it)) hd_sb_printf(b, "<tr><td>%s</td><td class=\"num\">%.4g</td></tr>\n", top[k], it->valuedouble);
+    }
+    hd_sb_puts(b, "</table>\n");
+    hd_report_json_table(b, cJSON_GetObjectItemCaseSensitive(rec, "summary"),
+                         "Summary (max_abs_*: largest absolute value over the trip, in m or rad; the traction check: "
+                         "the largest drum tension ratio T_tight / T_slack against the Euler-Eytelwein limit)");
+    hd_report_json_table(b, cJSON_GetObjectItemCaseSensitive(rec, "solver"), "Solver statistics");
+    hd_report_json_table(b, cJSON_GetObjectItemCaseSensitive(rec, "time"), "Time [s]");
+    hd_sb_puts(b, "</div>\n");
+    if (cJSON_IsObject(sc)) {
+        hd_sb_puts(b, "<details><summary>Scenario (every key, docs/scenario.md)</summary>\n");
+        hd_report_json_table(b, sc, NULL);
+        hd_sb_puts(b, "</details>\n");
+    }
+}
+
+/* ---- rope fields ------------------------------------------------------------------------ */
+
+static void field_maps(hd_strbuf *b, const hd_rundir *r)
+{
+    hd_field_view v;
+    hd_error err = {0};
+    if (hd_field_view_from_csv(&r->fields, &v, &err) != HD_OK) {
+        hd_html_para(b, err.msg);
+        return;
+    }
+    int P = v.points, nx = v.n_t < MAX_COLS_MAP ? v.n_t : MAX_COLS_MAP;
+    int rows_all = 2 * P - 1, rstep = (rows_all + 99) / 100;
+    static const char *side_name[2] = {"left side (C1): drum 0, conveyance 0.5, pulley 1",
+                                       "right side (C2): drum 0, conveyance 0.5, pulley 1"};
+    for (int side = 0; side < 2; side++) {
+        int has_comp = 0, has = 0;
+        for (int s = 0; s < 4; s++)
+            if (v.u[s] && hd_loop_side(s) == side) has = 1, has_comp |= (s == 1 || s == 2);
+        if (!has) continue;
+        int rows = has_comp ? rows_all : P;    /* the traditional loop stops at the conveyance */
+        int ny = (rows + rstep - 1) / rstep;
+        double *z = malloc((size_t)nx * ny * sizeof *z), *ye = malloc((size_t)(ny + 1) * sizeof *ye);
+        if (!z || !ye) {
+            free(z), free(ye);
+            return;
+        }
+        double h = 1.0 / (2 * (P - 1)), zmax = 0;
+        for (int q = 0; q < nx * ny; q++) z[q] = NAN;
+        for (int q = 0; q <= ny; q++) ye[q] = fmin(fmax((q * rstep - 0.5) * h, 0), (rows - 1) * h);
+        for (int s = 0; s < 4; s++) {
+            if (!v.u[s] || hd_loop_side(s) != side) continue;
+            for (int j = 0; j < P; j++) {
+                int row = (int)lround(hd_loop_position(s, j, P) / h);
+                if (row % rstep) continue;
+                row /= rstep;
+                for (int i = 0; i < nx; i++) {
+                    int k = nx > 1 ? (int)lround((double)i * (v.n_t - 1) / (nx - 1)) : 0;
+                    double u = hd_field_u(&v, s, k, j) * 1e3;
+                    z[(long)row * nx + i] = u;
+                    if (fabs(u) > zmax) zmax = fabs(u);
+                }
+            }
+        }
+        if (!(zmax > 0)) zmax = 1;
+        double t0 = v.t[0], t1 = v.t[(long)(v.n_t - 1) * v.t_stride], dtc = nx > 1 ? (t1 - t0) / (nx - 1) : 1;
+        char title[160];
+        snprintf(title, sizeof title, "dynamic longitudinal rope displacement, %s", side_name[side]);
+        hd_heatmap hm = {title, "t [s]", "position along the loop side [-]", "u [mm]", 0, nx, ny, t0 - dtc / 2, t1 + dtc / 2, ye, z,
+                         -zmax, zmax, HD_CMAP_RDBU, NULL, 0, NULL, 0, 0};
+        hd_html_figure_begin(b, 0);
+        hd_heatmap_svg(b, &hm);
+        hd_html_figure_end(b, "Rope displacement u over position and time (fields.csv, as simulated, not detrended); red up, "
+                              "blue down, white zero; the colour range is symmetric about zero.");
+        free(z), free(ye);
+    }
+}
+
+/* ---- natural frequencies along the trip -------------------------------------------------- */
+
+static void modes_along(hd_strbuf *b, const char *dir)
+{
+    char path[4200];
+    hd_path(path, sizeof path, "%s/run.json", dir);
+    hd_error err = {0};
+    cJSON *rec = hd_read_json(path, &err);
+    const cJSON *sc = rec ? cJSON_GetObjectItemCaseSensitive(rec, "scenario") : NULL;
+    if (!cJSON_IsObject(sc)) {
+        cJSON_Delete(rec);
+        return;
+    }
+    char *text = cJSON_PrintUnformatted(sc);
+    hd_scenario s;
+    hd_scenario_default(&s);
+    hd_hoist h;
+    hd_track tr;
+    memset(&tr, 0, sizeof tr);
+    hd_track_opts o;
+    hd_track_default_opts(&o);
+    int ok = text && hd_scenario_load_string(&s, text, path, &err) == HD_OK && hd_scenario_validate(&s, &err) == HD_OK;
+    int built = ok && hd_hoist_build(&h, &s, 1, &err) == HD_OK;
+    ok = built && hd_track_along(&h, &o, &tr, &err) == HD_OK;
+    free(text);
+    cJSON_Delete(rec);
+    hd_html_heading(b, 2, "Natural frequencies along the trip");
+    if (!ok) {
+        hd_html_para(b, err.msg);
+        if (built) hd_hoist_free(&h);
+        return;
+    }
+    int nu = tr.n[0], K = tr.K;
+    hd_series ser[12];
+    char names[8][16];
+    int n = 0;
+    double *fe[3];
+    double fe_max = 0;
+    for (int k = 0; k < nu && k < 8; k++) {
+        snprintf(names[k], sizeof names[k], "U%d", k + 1);
+        ser[n++] = (hd_series){names[k], tr.t, tr.f[0] + k, K, 1, nu, HD_STYLE_LINE, k, 0};
+    }
+    static const char *hname[3] = {"f_e", "2 f_e", "3 f_e"};
+    for (int hh = 0; hh < 3; hh++) {
+        fe[hh] = malloc((size_t)K * sizeof(double));
+        for (int i = 0; fe[hh] && i < K; i++) fe[hh][i] = (hh + 1) * tr.fe[i];
+        if (fe[hh]) ser[n++] = (hd_series){hname[hh], tr.t, fe[hh], K, 1, 1, HD_STYLE_DASHED, 6, 0};
+    }
+    for (int i = 0; i < K; i++) fe_max = fmax(fe_max, tr.fe[i]);
+    hd_pmark *pm = calloc((size_t)tr.n_cross + 1, sizeof *pm);
+    char(*lab)[24] = calloc((size_t)tr.n_cross + 1, sizeof *lab);
+    int np = 0, n_lat = 0;
+    for (int c = 0; pm && lab && c < tr.n_cross; c++) {
+        const hd_crossing *x = &tr.cross[c];
+        if (x->field != 0) {
+            n_lat++;
+            continue;
+        }
+        snprintf(lab[np], sizeof lab[np], "U%d, h=%d", x->mode + 1, x->harmonic);
+        pm[np] = (hd_pmark){x->t, x->f, lab[np]};
+        np++;
+    }
+    hd_chart c = hd_chart_init("longitudinal natural frequencies along the trip, excitation and its harmonics", "t [s]",
+                               "frequency [Hz]");
+    c.series = ser, c.n_series = n, c.pmark = pm, c.n_pmark = np;
+    c.ymin = 0, c.ymax = fmax(3.3 * fe_max, 1.2 * tr.f[0][1]);
+    c.height = 420;
+    hd_html_figure_begin(b, 0);
+    hd_chart_svg(b, &c);
+    char cap[400];
+    snprintf(cap, sizeof cap,
+             "Mode families followed by shape continuity (docs/modes.md); f_e = v / (2 pi R_d), the drum's excitation. Circles: the "
+             "predicted resonances, where h f_e crosses a family (%d longitudinal with h <= %d; %d lateral crossings not drawn).",
+             np, o.harmonics, n_lat);
+    hd_html_figure_end(b, cap);
+    hd_sb_puts(b, "<table><tr><th>t [s]</th><th>family</th><th>h</th><th>f [Hz]</th><th>sweep [Hz/s]</th><th>phase</th></tr>\n");
+    for (int k = 0; k < tr.n_cross; k++) {
+        const hd_crossing *x = &tr.cross[k];
+        if (x->field != 0) continue;
+        hd_sb_printf(b, "<tr><td class=\"num\">%.2f</td><td>U%d</td><td class=\"num\">%d</td><td class=\"num\">%.4f</td><td class=\"num\">%.4f</td><td>%s</td></tr>\n",
+                     x->t, x->mode + 1, x->harmonic, x->f, x->sweep, hd_track_phase_name(x->phase));
+    }
+    hd_sb_puts(b, "</table>\n");
+    for (int hh = 0; hh < 3; hh++) free(fe[hh]);
+    free(pm), free(lab);
+    hd_track_free(&tr);
+    hd_hoist_free(&h);
+}
+
+/* ---- spectra and scalograms -------------------------------------------------------------- */
+
+static void spectrum_chart(hd_strbuf *b, const char *ch, const hd_channel_analysis *a, const hd_analysis_opts *o)
+{
+    int nb = (int)(o->cwt.fmax / a->spec.df) + 2;
+    if (nb > a->spec.nfreq) nb = a->spec.nfreq;
+    double *f = malloc((size_t)nb * sizeof *f), *amp = malloc((size_t)nb * sizeof *amp);
+    if (!f || !amp) {
+        free(f), free(amp);
+        return;
+    }
+    for (int k = 0; k < nb; k++) f[k] = k * a->spec.df, amp[k] = a->spec.amp[k] * 1e3;
+    hd_series s = {ch, f, amp, nb, 1, 1, HD_STYLE_LINE, 0, 0};
+    hd_pmark pm[HD_MAX_PEAKS];
+    char lab[HD_MAX_PEAKS][24];
+    for (int k = 0; k < a->n_peaks; k++) {
+        snprintf(lab[k], sizeof lab[k], "%.3f Hz", a->peak[k].freq);
+        pm[k] = (hd_pmark){a->peak[k].freq, a->peak[k].amp * 1e3, lab[k]};
+    }
+    char fel[40], title[120];
+    snprintf(fel, sizeof fel, "f_e = %.3f Hz", a->f_exc);
+    hd_vmark vm = {a->f_exc, fel};
+    snprintf(title, sizeof title, "amplitude spectrum of %s (detrended, Hann window)", ch);
+    hd_chart c = hd_chart_init(title, "frequency [Hz]", "amplitude [mm]");
+    c.series = &s, c.n_series = 1, c.pmark = pm, c.n_pmark = a->n_peaks, c.vmark = &vm, c.n_vmark = isfinite(a->f_exc);
+    c.xmin = 0, c.xmax = o->cwt.fmax, c.ymin = 0;
+    c.height = 300;
+    hd_html_figure_begin(b, 0);
+    hd_chart_svg(b, &c);
+    hd_html_figure_end(b, "Circles: the largest peaks in the analysis band (scalloping corrected); dashed: the excitation at "
+                          "constant speed (docs/analysis.md).");
+    free(f), free(amp);
+}
+
+static void scalogram(hd_strbuf *b, const char *ch, const hd_channel_analysis *a, const hd_rundir *r, const hd_report_opts *ro)
+{
+    const hd_cwt *w = &a->cwt;
+    int nx = w->n < MAX_COLS_MAP ? w->n : MAX_COLS_MAP, ny = w->nscales;
+    double *z = malloc((size_t)nx * ny * sizeof *z), *ye = malloc((size_t)(ny + 1) * sizeof *ye);
+    double *coi = malloc((size_t)nx * sizeof *coi), *tx = malloc((size_t)nx * sizeof *tx), *fe = malloc((size_t)nx * sizeof *fe);
+    double *v = column(r, "v", 1);
+    if (!z || !ye || !coi || !tx || !fe) goto done;
+    double pmax = 0, inv = w->variance > 0 ? 1 / w->variance : 0;
+    for (int j = 0; j < ny; j++)
+        for (int i = 0; i < nx; i++) {
+            int k = nx > 1 ? (int)lround((double)i * (w->n - 1) / (nx - 1)) : 0;
+            double p = hd_cwt_power(w, j, k) * inv;
+            z[(long)j * nx + i] = p;
+            if (p > pmax) pmax = p;
+        }
+    if (!(pmax > 0)) pmax = 1;
+    double zmin = 0, zmax = pmax;
+    if (ro->db) {
+        for (long q = 0; q < (long)nx * ny; q++) z[q] = fmax(10 * log10(fmax(z[q], 1e-300) / pmax), -ro->db_range);
+        zmin = -ro->db_range, zmax = 0;
+    }
+    for (int j = 1; j < ny; j++) ye[j] = sqrt(w->freq[j - 1] * w->freq[j]);
+    ye[0] = w->freq[0] * w->freq[0] / ye[1], ye[ny] = w->freq[ny - 1] * w->freq[ny - 1] / ye[ny - 1];
+    double dtc = nx > 1 ? (w->n - 1) * w->dt / (nx - 1) : w->dt;
+    for (int i = 0; i < nx; i++) {
+        int k = nx > 1 ? (int)lround((double)i * (w->n - 1) / (nx - 1)) : 0;
+        coi[i] = w->coi_freq[k];
+        tx[i] = a->t0 + k * w->dt;
+        fe[i] = v ? fabs(v[k]) / (2 * M_PI * r->R_d) : NAN;
+    }
+    hd_series ov = {"excitation f_e(t)", tx, fe, nx, 1, 1, HD_STYLE_DASHED, -1, 0};
+    char title[120];
+    snprintf(title, sizeof title, "Morlet scalogram of %s (detrended)", ch);
+    hd_heatmap hm = {title, "t [s]", "frequency [Hz]", ro->db ? "power relative to the largest [dB]" : "normalised power |W|^2 / variance [-]",
+                     1, nx, ny, a->t0 - dtc / 2, a->t0 + (w->n - 1) * w->dt + dtc / 2, ye, z, zmin, zmax, HD_CMAP_VIRIDIS, &ov, v ? 1 : 0,
+                     coi, 0, 0};
+    hd_html_figure_begin(b, 0);
+    hd_heatmap_svg(b, &hm);
+    char cap[300];
+    snprintf(cap, sizeof cap,
+             "omega0 = %g, %d scales from %g to %g Hz (logarithmic axis), viridis; %s. Veiled: the cone of influence, where the "
+             "record's ends affect the power. Largest energy outside it: t = %.2f s, %.3f Hz.",
+             w->omega0, ny, w->freq[0], w->freq[ny - 1], ro->db ? "dB below the largest power, floor shown" : "linear power",
+             a->cwt_max.t, a->cwt_max.f);
+    hd_html_figure_end(b, cap);
+done:
+    free(z), free(ye), free(coi), free(tx), free(fe), free(v);
+}
+
+/* ---- fields statistics ------------------------------------------------------------------- */
+
+static void field_statistics(hd_strbuf *b, const hd_rundir *r, const hd_analysis_opts *o)
+{
+    hd_field_view v;
+    hd_error err = {0};
+    if (hd_field_view_from_csv(&r->fields, &v, &err) != HD_OK) return;
+    static const char *names[3] = {"C1_U_dyn", "C2_U_dyn", "P_U_dyn"};
+    hd_body_channel bc[3];
+    int nb = 0;
+    for (int k = 0; k < 3; k++) {
+        int c = hd_csv_find(&r->series, names[k]);
+        if (c >= 0) bc[nb++] = (hd_body_channel){names[k], r->series.data + c, r->series.nrow, r->series.ncol, r->t0, r->dt};
+    }
+    hd_field_analysis fa;
+    if (hd_analyze_fields(&v, nb, bc, o, &fa, &err) != HD_OK) {
+        hd_html_para(b, err.msg);
+        return;
+    }
+    hd_html_heading(b, 2, "Largest amplitude along each side, dangerous sections");
+    double *al = malloc((size_t)fa.n_t * sizeof(double)), *ar = malloc((size_t)fa.n_t * sizeof(double));
+    double *bx = malloc((size_t)fa.nbins * sizeof(double)), *fl = malloc((size_t)fa.nbins * sizeof(double)),
+           *fr = malloc((size_t)fa.nbins * sizeof(double));
+    if (al && ar && bx && fl && fr) {
+        for (int k = 0; k < fa.n_t; k++) al[k] = fa.amp[0][k] * 1e3, ar[k] = fa.amp[1][k] * 1e3;
+        hd_series s[2] = {{"left side (C1)", fa.t, al, fa.n_t, 1, 1, HD_STYLE_LINE, 0, 0},
+                          {"right side (C2)", fa.t, ar, fa.n_t, 1, 1, HD_STYLE_LINE, 1, 0}};
+        hd_chart c = hd_chart_init("largest longitudinal vibration amplitude along each side", "t [s]", "largest |u| [mm]");
+        c.series = s, c.n_series = 2, c.ymin = 0;
+        hd_html_figure_begin(b, 1);
+        hd_chart_svg(b, &c);
+        hd_html_figure_end(b, "Per field sample, the largest detrended |u| over the rope grid points of each side (the paper's Fig. 16).");
+        for (int k = 0; k < fa.nbins; k++)
+            bx[k] = (k + 0.5) / fa.nbins, fl[k] = 100.0 * fa.count[0][k] / fa.n_t, fr[k] = 100.0 * fa.count[1][k] / fa.n_t;
+        hd_series h[2] = {{"left side (C1)", bx, fl, fa.nbins, 1, 1, HD_STYLE_BARS, 0, 1.0 / fa.nbins},
+                          {"right side (C2)", bx, fr, fa.nbins, 1, 1, HD_STYLE_BARS, 1, 1.0 / fa.nbins}};
+        hd_vmark vm[3] = {{0, "drum"}, {0.5, "conveyance"}, {1, "pulley"}};
+        hd_chart d = hd_chart_init("dangerous sections: where the largest amplitude sits", "position along the loop side [-]",
+                                   "share of the samples [%]");
+        d.series = h, d.n_series = 2, d.xmin = 0, d.xmax = 1, d.ymin = 0, d.vmark = vm, d.n_vmark = 3;
+        hd_html_figure_begin(b, 0);
+        hd_chart_svg(b, &d);
+        char cap[300];
+        snprintf(cap, sizeof cap,
+                 "Histogram over %d bins of the loop axis (0 drum end of the lifting rope, 0.5 conveyance, 1 pulley end of the "
+                 "compensating rope; the paper's Fig. 17). Q_total = %.5g m^2, S_total = %.5g m over %d observation points.",
+                 fa.nbins, fa.qs.Q_total, fa.qs.S_total, fa.qs.n_points);
+        hd_html_figure_end(b, cap);
+    }
+    free(al), free(ar), free(bx), free(fl), free(fr);
+    hd_field_analysis_free(&fa);
+}
+
+/* ---- the run ----------------------------------------------------------------------------- */
+
+hd_status hd_report_run_sections(hd_strbuf *b, const char *dir, const hd_report_opts *o, hd_error *err)
+{
+    hd_rundir r;
+    if (hd_rundir_load(dir, &r, err) != HD_OK) return err->status;
+    char path[4200];
+    hd_path(path, sizeof path, "%s/run.json", dir);
+    cJSON *rec = r.has_record ? hd_read_json(path, err) : NULL;
+    if (rec) numbers(b, rec);
+    cJSON_Delete(rec);
+    double *t = column(&r, "t", 1), ta, td;
+    phases(&r, &ta, &td);
+    hd_vmark vm[2] = {{ta, "end of acceleration"}, {td, "deceleration"}};
+    hd_html_heading(b, 2, "Time histories");
+    static const channel_spec dyn[] = {{"C1_U_dyn", "C1 (ascending)"}, {"C2_U_dyn", "C2 (descending)"}, {"P_U_dyn", "pulley"}};
+    static const channel_spec tot[] = {{"C1_U_total", "C1 (ascending)"}, {"C2_U_total", "C2 (descending)"}, {"P_U_total", "pulley"}};
+    static const channel_spec lat[] = {{"C1_Y", "C1"}, {"C2_Y", "C2"}};
+    static const channel_spec ten[] = {{"T_drum_left", "left (C1 side)"}, {"T_drum_right", "right (C2 side)"}};
+    history(b, &r, t, "dynamic longitudinal displacement", "displacement [mm]", 1e3, dyn, 3, vm, 2,
+            "Relative to the static (gravity) equilibrium, positive upwards; as simulated (not detrended).");
+    history(b, &r, t, "total longitudinal displacement (static + dynamic)", "displacement [m]", 1, tot, 3, vm, 2, NULL);
+    history(b, &r, t, "lateral displacement of the conveyances", "displacement [mm]", 1e3, lat, 2, vm, 2, NULL);
+    history(b, &r, t, "rope tension at the drum", "tension [kN]", 1e-3, ten, 2, vm, 2,
+            "The tight-to-slack ratio of these two sets the traction check (summary above).");
+    free(t);
+    if (r.has_fields) {
+        hd_html_heading(b, 2, "Rope displacement over position and time");
+        field_maps(b, &r);
+    }
+    if (o->modes && r.has_record) modes_along(b, dir);
+    hd_analysis_opts ao;
+    hd_analysis_default_opts(&ao);
+    static const char *chs[3] = {"C1_U_dyn", "C2_U_dyn", "P_U_dyn"};
+    double f_exc = hd_rundir_excitation_freq(&r);
+    hd_html_heading(b, 2, "Spectra and scalograms");
+    for (int k = 0; k < 3; k++) {
+        int c = hd_csv_find(&r.series, chs[k]);
+        if (c < 0) continue;
+        hd_channel_analysis a;
+        hd_error e2 = {0};
+        if (hd_analyze_channel(r.series.data + c, r.series.nrow, r.series.ncol, r.t0, r.dt, f_exc, &ao, &a, &e2) != HD_OK) {
+            hd_html_para(b, e2.msg);
+            continue;
+        }
+        hd_html_heading(b, 3, chs[k]);
+        spectrum_chart(b, chs[k], &a, &ao);
+        scalogram(b, chs[k], &a, &r, o);
+        hd_channel_analysis_free(&a);
+    }
+    if (r.has_fields) field_statistics(b, &r, &ao);
+    hd_rundir_free(&r);
+    return HD_OK;
+}
