@@ -12,6 +12,7 @@ packages=(
   libode-dev                         # ODE backend plugin (optional: skipped when absent)
   libbullet-dev                      # Bullet backend plugins (optional: skipped when absent)
   gnuplot-nox                        # plots of a run (optional at run time)
+  chromium imagemagick               # tests only: the HTML report opened headless, its screenshot checked
 )
 
 missing=()

@@ -3,8 +3,13 @@
 # marked), analysis_cwt_CH.png (Morlet scalogram with the cone of influence), and, when the run
 # has fields, analysis_envelope.png (largest longitudinal amplitude along each side versus time)
 # and analysis_dangerous.png (dangerous-section histogram). ch defaults to C1_U_dyn.
+# The scalogram is in dB below its largest power (db=1, the default; db=0: linear), 40 dB
+# shown (dbrange=40), with viridis colours and the frequency axis labelled at 1, 2, 3, 5
+# times each decade, as in `hoistdyn report` (docs/report.md).
 if (!exists("dir")) dir = "out"
 if (!exists("ch")) ch = "C1_U_dyn"
+if (!exists("db")) db = 1
+if (!exists("dbrange")) dbrange = 40
 set datafile separator ","
 set terminal pngcairo size 1200,600 font "DejaVu Sans,11"
 set grid
@@ -36,27 +41,44 @@ unset label
 unset xrange
 
 cwt = dir."/cwt_".ch.".csv"
+stats cwt using 3 nooutput
+p_max = STATS_max
 stats cwt using 1:2 nooutput
 set xrange [STATS_min_x:STATS_max_x]
 set yrange [STATS_min_y:STATS_max_y]
 f_lo = STATS_min_y
 f_hi = STATS_max_y
 set output dir."/analysis_cwt_".ch.".png"
-set title sprintf("%s: Morlet scalogram |W|^2 / variance; largest energy %.3f Hz at %.2f s (+); COI in white", ch, f_max, t_max) noenhanced
+set title sprintf("%s: Morlet scalogram; largest energy %.3f Hz at %.2f s (+); COI in white", ch, f_max, t_max) noenhanced
 set view map
 set pm3d map corners2color c1
 set logscale y
+set ytics ("0.1" 0.1, "0.2" 0.2, "0.3" 0.3, "0.5" 0.5, "1" 1, "2" 2, "3" 3, "5" 5, "10" 10, "20" 20)
+set mytics 10
 set xlabel "t [s]"
 set ylabel "frequency [Hz]"
-set cblabel "normalised power"
-set palette rgbformulae 33,13,10
+# viridis (perceptually uniform; a rainbow map invents edges), through its published colours
+set palette defined (0 "#440154", 1 "#482475", 2 "#414487", 3 "#355f8d", 4 "#2a788e", 5 "#21918c", \
+                     6 "#22a884", 7 "#44bf70", 8 "#7ad151", 9 "#bddf26", 10 "#fde725")
+if (db) {
+    set cblabel "power relative to the largest [dB]"
+    set cbrange [-dbrange:0]
+    pw(p) = 10 * log10(p > 0 ? p / p_max : 1e-30)
+} else {
+    set cblabel "normalised power |W|^2 / variance"
+    set cbrange [0:p_max]
+    pw(p) = p
+}
 unset key
-splot cwt using 1:2:3 with pm3d, \
+splot cwt using 1:2:(pw($3) < -dbrange && db ? -dbrange : pw($3)) with pm3d, \
       '' using 1:(column(5) < f_hi && column(5) > f_lo ? column(5) : NaN):(0) every ::0::0 with points pt 7 ps 0.3 lc rgb "white", \
       '+' using (t_max):(f_max):(0) every ::0::0 with points pt 1 ps 3 lw 2 lc rgb "white"
 unset view
 unset pm3d
 unset logscale y
+set ytics autofreq
+unset mytics
+unset cbrange
 unset xrange
 unset yrange
 set key top right

@@ -10,9 +10,16 @@ set grid
 set key outside right top
 set xlabel "t [s]"
 set ylabel "dynamic longitudinal displacement [mm]"
-plot f using "t":(column("C1_U_dyn")*1e3) with lines lw 1.5 title "C1 (ascending)", \
-     f using "t":(column("C2_U_dyn")*1e3) with lines lw 1.5 title "C2 (descending)", \
-     f using "t":(column("P_U_dyn")*1e3) with lines lw 1.2 title "pulley"
+# the traditional system has no pulley: no P_U_dyn column, so no (empty) legend entry for it
+has_pulley = system("head -n 1 '".f."' | tr ',' '\\n' | grep -cx P_U_dyn") + 0
+if (has_pulley) {
+    plot f using "t":(column("C1_U_dyn")*1e3) with lines lw 1.5 title "C1 (ascending)", \
+         f using "t":(column("C2_U_dyn")*1e3) with lines lw 1.5 title "C2 (descending)", \
+         f using "t":(column("P_U_dyn")*1e3) with lines lw 1.2 title "pulley"
+} else {
+    plot f using "t":(column("C1_U_dyn")*1e3) with lines lw 1.5 title "C1 (ascending)", \
+         f using "t":(column("C2_U_dyn")*1e3) with lines lw 1.5 title "C2 (descending)"
+}
 set ylabel "lateral displacement [mm]"
 plot f using "t":(column("C1_Y")*1e3) with lines lw 1.5 title "C1", \
      f using "t":(column("C2_Y")*1e3) with lines lw 1.5 title "C2"

@@ -1,0 +1,214 @@
+#!/usr/bin/env bash
+# hoistdyn report and hoistdyn study: every figure type from a short run, a short sweep and a
+# short study; each figure is an SVG that is not blank (element counts) and carries its axis
+# labels with units; the scalogram's logarithmic axis is labelled at several frequencies,
+# its colours are viridis and its cone of influence is drawn; the study's claims.json has a
+# verdict from the allowed set for every claim; the study's report opens in headless
+# Chromium without console errors and its screenshot is not blank (skipped when chromium is
+# absent). Bad input exits 2 and writes nothing.
+# Usage: test_report.sh /path/to/hoistdyn        Needs bash, coreutils, grep, awk; chromium
+# and imagemagick for the browser part.
+set -u
+
+# shellcheck source=harness.sh
+. "$(dirname "$0")/harness.sh"
+first_err() { head -n 1 "$tmp/err.txt" | cut -c1-200; }
+
+# A short trip: 13 m of travel at 2 m/s (about 9 s), 11 grid points per section.
+SHORT=(--set geometry.l1_final=840 --set motion.v_max=2)
+
+# The SVG elements of report.html, one per line: "<svg ...> ... </svg>" joined.
+svgs() { awk '/<svg /{s=""; on=1} on{s=s $0 " "} /<\/svg>/{if (on) print s; on=0}' "$1"; }
+# The SVG whose title contains $2
+svg_titled() { svgs "$1" | grep -F "<title>$2" | head -n 1; }
+count() { grep -o "$2" <<<"$1" | wc -l; }
+
+# A figure is fine when it has its title, x and y labels with a unit in brackets, tick
+# labels, and at least $3 data elements (polyline points, rects or circles).
+check_figure() {
+    local file=$1 title=$2 min=$3 s
+    s=$(svg_titled "$file" "$title")
+    local xl yl ticks data
+    xl=$(grep -o '<text class="xlabel"[^>]*>[^<]*\[[^]]*\]</text>' <<<"$s" | wc -l)
+    yl=$(grep -o '<text class="ylabel"[^>]*>[^<]*\[[^]]*\]</text>' <<<"$s" | wc -l)
+    ticks=$(count "$s" '<text class="tick"')
+    data=$(($(count "$s" '<polyline') + $(count "$s" '<rect x') + $(count "$s" '<circle')))
+    # polylines carry many points each
+    local points
+    points=$(grep -o 'points="[^"]*"' <<<"$s" | tr ' ' '\n' | grep -c ',')
+    if [ -n "$s" ] && [ "$xl" -eq 1 ] && [ "$yl" -eq 1 ] && [ "$ticks" -ge 6 ] && [ $((data + points)) -ge "$min" ]; then
+        ok "figure '$title': labels with units, $ticks tick labels, $data elements, $points points"
+    else
+        fail "figure '$title': found=$([ -n "$s" ] && echo yes || echo no) xlabel=$xl ylabel=$yl ticks=$ticks elements=$data points=$points (at least $min)"
+    fi
+}
+
+# ---- 1. a run -------------------------------------------------------------------------------
+
+run run "${SHORT[@]}" --set output.points=11 --out r -q
+run report r
+R=r/report.html
+if [ $rc -eq 0 ] && [ -s $R ] && grep -q '^hoistdyn report: r/report.html (run' out.txt; then
+    ok "report of a run: exit 0, $R ($(wc -c <$R) bytes)"
+else
+    fail "report of a run: exit $rc, stderr '$(first_err)'"
+fi
+if ! grep -Eq '(src|href)="(https?:)?//' $R && ! grep -q '<link ' $R && ! grep -q '<img ' $R; then
+    ok "report of a run: self-contained (no external link, image or script)"
+else
+    fail "report of a run: refers to something outside the file"
+fi
+check_figure $R "dynamic longitudinal displacement" 500
+check_figure $R "total longitudinal displacement" 500
+check_figure $R "lateral displacement of the conveyances" 500
+check_figure $R "rope tension at the drum" 500
+check_figure $R "dynamic longitudinal rope displacement, left side" 200
+check_figure $R "dynamic longitudinal rope displacement, right side" 200
+check_figure $R "longitudinal natural frequencies along the trip" 100
+check_figure $R "amplitude spectrum of C1_U_dyn" 30
+check_figure $R "Morlet scalogram of C1_U_dyn" 300
+check_figure $R "largest longitudinal vibration amplitude" 50
+check_figure $R "dangerous sections" 3
+
+# the rope field: a diverging map, both signs present (blue and red ends of RdBu)
+f=$(svg_titled $R "dynamic longitudinal rope displacement, left side")
+if grep -q 'class="zlabel"[^>]*>u \[mm\]' <<<"$f" && [ "$(grep -o 'fill="#[0-9a-f]*"' <<<"$f" | sort -u | wc -l)" -ge 20 ]; then
+    ok "rope field map: colour bar labelled u [mm], $(grep -o 'fill="#[0-9a-f]*"' <<<"$f" | sort -u | wc -l) colours"
+else
+    fail "rope field map: no colour bar label or too few colours"
+fi
+
+# the scalogram: log axis labelled at 0.2, 0.3, 0.5, 1, 2 and 3 Hz, viridis, cone, dB
+s=$(svg_titled $R "Morlet scalogram of C1_U_dyn")
+labels=$(grep -o '<text class="tick"[^>]*text-anchor="end">[^<]*</text>' <<<"$s" | sed 's/.*>\([^<]*\)<.*/\1/' | tr '\n' ' ')
+if [[ " $labels" == *" 0.2 0.3 0.5 1 2 3 "* ]]; then
+    ok "scalogram: logarithmic frequency axis labelled at: $labels"
+else
+    fail "scalogram: frequency tick labels '$labels'"
+fi
+# the ends of the colour bar are viridis' ends; no pure rainbow red/green in the map
+if grep -q 'fill="#440154"' <<<"$s" && grep -q 'fill="#fbe6\|fill="#fde725\|fill="#f[0-9a-f]e[0-9a-f]2' <<<"$s" &&
+   ! grep -q 'fill="#ff0000"\|fill="#00ff00"' <<<"$s"; then
+    ok "scalogram: viridis colours (#440154 at the bottom of the bar, yellow at the top)"
+else
+    fail "scalogram: not the viridis colours"
+fi
+if grep -q '<path class="coi"' <<<"$s" && grep -q 'class="zlabel"[^>]*>power relative to the largest \[dB\]' <<<"$s" &&
+   grep -q '<text class="tick"[^>]*>-40</text>' <<<"$s"; then
+    ok "scalogram: cone of influence drawn, power in dB down to -40"
+else
+    fail "scalogram: no cone of influence path or no dB colour bar"
+fi
+# the colour map must not be one colour: the cells span many of the 64 levels
+ncol=$(grep -o 'fill="#[0-9a-f]*"' <<<"$s" | sort -u | wc -l)
+if [ "$ncol" -ge 40 ]; then ok "scalogram: $ncol colours in use"; else fail "scalogram: only $ncol colours"; fi
+
+run report r --linear-power --no-modes -q
+s=$(svg_titled $R "Morlet scalogram of C1_U_dyn")
+if [ $rc -eq 0 ] && grep -q 'class="zlabel"[^>]*>normalised power |W|^2 / variance \[-\]' <<<"$s" &&
+   [ -z "$(svg_titled $R "longitudinal natural frequencies")" ]; then
+    ok "report --linear-power --no-modes: linear power, no modes figure"
+else
+    fail "report --linear-power --no-modes: exit $rc"
+fi
+
+# ---- 2. a sweep ----------------------------------------------------------------------------
+
+run sweep --param pulley.c_p --values 0,1e5,2e5 "${SHORT[@]}" --fields-points 11 --out sw -q
+run report sw -q
+check_figure sw/report.html "Q_total: sum of squares" 6
+check_figure sw/report.html "S_total: standard deviation" 6
+check_figure sw/report.html "largest lateral displacement" 6
+xl=$(svg_titled sw/report.html "Q_total: sum of squares" | grep -o '<text class="xlabel"[^>]*>[^<]*' | sed 's/.*>//')
+if [[ $xl == pulley.c_p* ]]; then ok "sweep report: x axis is the swept key ($xl)"; else fail "sweep report: x label '$xl'"; fi
+
+# ---- 3. bad input ---------------------------------------------------------------------------
+
+mkdir empty
+run report empty
+if [ $rc -eq 2 ] && [ ! -e empty/report.html ] && grep -q 'not a run, sweep or study folder' err.txt; then
+    ok "report of an empty folder: exit 2, nothing written"
+else
+    fail "report of an empty folder: exit $rc, stderr '$(first_err)'"
+fi
+run report r --db-range -3
+if [ $rc -eq 2 ] && grep -q -- '--db-range expects a number of dB > 0, got' err.txt; then ok "report --db-range -3: exit 2"; else fail "report --db-range -3: exit $rc"; fi
+run study paper --out bad1 --speeds 3,x
+if [ $rc -eq 2 ] && [ ! -e bad1 ] && grep -q -- '--speeds expects numbers' err.txt; then
+    ok "study --speeds 3,x: exit 2, no folder"
+else
+    fail "study --speeds 3,x: exit $rc, stderr '$(first_err)'"
+fi
+run study paper --out bad2 "${SHORT[@]}" --speeds 1,50
+if [ $rc -eq 2 ] && [ ! -e bad2 ] && grep -q 'value 2 of 2' err.txt && grep -q 'motion.v_max' err.txt; then
+    ok "study --speeds 1,50 on a short trip: exit 2 naming value 2 and the key, no folder"
+else
+    fail "study --speeds 1,50: exit $rc, stderr '$(first_err)'"
+fi
+run study paper --out bad3 --damping-values=-1,0
+if [ $rc -eq 2 ] && [ ! -e bad3 ] && grep -q 'pulley.c_p' err.txt; then ok "study --damping-values -1,0: exit 2"; else fail "study --damping-values -1,0: exit $rc, '$(first_err)'"; fi
+run study other
+if [ $rc -eq 2 ] && grep -q "expected the study's name: paper" err.txt; then ok "study other: exit 2"; else fail "study other: exit $rc"; fi
+
+# ---- 4. a short study ----------------------------------------------------------------------
+
+run study paper --out st "${SHORT[@]}" --points 5 --damping-values 0,2e5,4e5 --speeds 1.5,2 -q
+n=$(grep -o '"verdict":[[:space:]]*"[^"]*"' st/claims.json 2>/dev/null | wc -l)
+bad=$(grep -o '"verdict":[[:space:]]*"[^"]*"' st/claims.json 2>/dev/null | grep -Ev '"(holds|holds with a condition|does not hold|not evaluated)"' | wc -l)
+if [ $rc -eq 0 ] && [ "$n" -eq 10 ] && [ "$bad" -eq 0 ] && [ "$(wc -l <st/claims.csv)" -eq 11 ]; then
+    ok "short study: exit 0, 10 claims with verdicts in claims.json and claims.csv"
+else
+    fail "short study: exit $rc, $n verdicts ($bad unknown), stderr '$(first_err)'"
+fi
+# claims that the short study can evaluate are evaluated (not "not evaluated")
+ne=$(grep -c '"not evaluated"' st/claims.json)
+if [ "$ne" -eq 0 ]; then ok "short study: every claim evaluated"; else fail "short study: $ne claims not evaluated"; fi
+missing=""
+for d in st/report.html st/variants/tensioned/report.html st/damping-sweep/report.html st/running-speed/v-2/report.html; do
+    [ -s "$d" ] || missing="$missing $d"
+done
+if [ -z "$missing" ] && grep -q "The paper's claims, checked" st/report.html &&
+   [ "$(svgs st/report.html | grep -c 'class="legend"')" -ge 5 ]; then
+    ok "short study: reports written, claims table and overlays with legends in the study's"
+else
+    fail "short study: missing$missing"
+fi
+
+# ---- 5. the study's report in headless Chromium --------------------------------------------
+
+browser=$(command -v chromium || command -v chromium-browser || true)
+if [ -z "$browser" ] || ! command -v convert >/dev/null; then
+    echo "skip: chromium or imagemagick not installed (scripts/install-deps.sh installs both)"
+else
+    # --enable-logging=stderr prints every console message as INFO:CONSOLE; a script error
+    # or a failed load shows there
+    timeout 120 "$browser" --headless --no-sandbox --disable-gpu --no-first-run --enable-logging=stderr --v=0 \
+        --window-size=1200,1800 --screenshot="$tmp/shot.png" "file://$tmp/st/report.html" >"$tmp/chrome.txt" 2>&1
+    crc=$?
+    if grep -q 'CONSOLE' "$tmp/chrome.txt"; then
+        fail "chromium: console messages: $(grep CONSOLE "$tmp/chrome.txt" | head -n 3)"
+    elif [ $crc -ne 0 ] || [ ! -s "$tmp/shot.png" ]; then
+        fail "chromium: exit $crc, no screenshot: $(tail -n 2 "$tmp/chrome.txt")"
+    else
+        ok "chromium: the study's report loads without console messages"
+        # not blank: many colours and a spread of grey levels
+        colours=$(convert "$tmp/shot.png" -format '%k' info:)
+        sd=$(convert "$tmp/shot.png" -colorspace gray -format '%[fx:standard_deviation]' info:)
+        if [ "$colours" -ge 200 ] && awk -v s="$sd" 'BEGIN { exit !(s > 0.05) }'; then
+            ok "chromium screenshot: $colours colours, grey-level standard deviation $sd"
+        else
+            fail "chromium screenshot looks blank: $colours colours, standard deviation $sd"
+        fi
+    fi
+    # the test of the test: a page with a script error must be caught
+    printf '<html><body>x<script>undefinedFunction();</script></body></html>' >"$tmp/err.html"
+    timeout 120 "$browser" --headless --no-sandbox --disable-gpu --no-first-run --enable-logging=stderr --v=0 \
+        --screenshot="$tmp/err.png" "file://$tmp/err.html" >"$tmp/chrome2.txt" 2>&1
+    if grep -q 'CONSOLE.*undefinedFunction' "$tmp/chrome2.txt"; then
+        ok "chromium: a page with a script error is caught by the same check"
+    else
+        fail "chromium: the console check does not see a script error"
+    fi
+fi
+
+finish
