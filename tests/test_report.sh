@@ -17,10 +17,14 @@ first_err() { head -n 1 "$tmp/err.txt" | cut -c1-200; }
 # A short trip: 13 m of travel at 2 m/s (about 9 s), 11 grid points per section.
 SHORT=(--set geometry.l1_final=840 --set motion.v_max=2)
 
-# The SVG elements of report.html, one per line: "<svg ...> ... </svg>" joined.
-svgs() { awk '/<svg /{s=""; on=1} on{s=s $0 " "} /<\/svg>/{if (on) print s; on=0}' "$1"; }
-# The SVG whose title contains $2
-svg_titled() { svgs "$1" | grep -F "<title>$2" | head -n 1; }
+# Each <svg> of a page into its own file under DIR.svg/ (one pass; the checks then read
+# small files), and the file of the figure whose title starts with $2.
+split_svgs() {
+    rm -rf "$1.svg" && mkdir -p "$1.svg"
+    awk -v d="$1.svg" '/<svg /{ n++; f = sprintf("%s/%03d.svg", d, n) } f { print > f } /<\/svg>/ { if (f) close(f); f = "" }' "$1"
+}
+svg_file() { grep -l -F "<title>$2" "$1.svg"/*.svg 2>/dev/null | head -n 1; }
+svg_titled() { local f; f=$(svg_file "$1" "$2"); [ -n "$f" ] && cat "$f"; }
 count() { grep -o "$2" <<<"$1" | wc -l; }
 
 # A figure is fine when it has its title, x and y labels with a unit in brackets, tick
@@ -28,13 +32,12 @@ count() { grep -o "$2" <<<"$1" | wc -l; }
 check_figure() {
     local file=$1 title=$2 min=$3 s
     s=$(svg_titled "$file" "$title")
-    local xl yl ticks data
+    local xl yl ticks data points
     xl=$(grep -o '<text class="xlabel"[^>]*>[^<]*\[[^]]*\]</text>' <<<"$s" | wc -l)
     yl=$(grep -o '<text class="ylabel"[^>]*>[^<]*\[[^]]*\]</text>' <<<"$s" | wc -l)
     ticks=$(count "$s" '<text class="tick"')
     data=$(($(count "$s" '<polyline') + $(count "$s" '<rect x') + $(count "$s" '<circle')))
     # polylines carry many points each
-    local points
     points=$(grep -o 'points="[^"]*"' <<<"$s" | tr ' ' '\n' | grep -c ',')
     if [ -n "$s" ] && [ "$xl" -eq 1 ] && [ "$yl" -eq 1 ] && [ "$ticks" -ge 6 ] && [ $((data + points)) -ge "$min" ]; then
         ok "figure '$title': labels with units, $ticks tick labels, $data elements, $points points"
@@ -53,6 +56,7 @@ if [ $rc -eq 0 ] && [ -s $R ] && grep -q '^hoistdyn report: r/report.html (run' 
 else
     fail "report of a run: exit $rc, stderr '$(first_err)'"
 fi
+split_svgs $R
 if ! grep -Eq '(src|href)="(https?:)?//' $R && ! grep -q '<link ' $R && ! grep -q '<img ' $R; then
     ok "report of a run: self-contained (no external link, image or script)"
 else
@@ -104,6 +108,7 @@ ncol=$(grep -o 'fill="#[0-9a-f]*"' <<<"$s" | sort -u | wc -l)
 if [ "$ncol" -ge 40 ]; then ok "scalogram: $ncol colours in use"; else fail "scalogram: only $ncol colours"; fi
 
 run report r --linear-power --no-modes -q
+split_svgs $R
 s=$(svg_titled $R "Morlet scalogram of C1_U_dyn")
 if [ $rc -eq 0 ] && grep -q 'class="zlabel"[^>]*>normalised power |W|^2 / variance \[-\]' <<<"$s" &&
    [ -z "$(svg_titled $R "longitudinal natural frequencies")" ]; then
@@ -116,6 +121,7 @@ fi
 
 run sweep --param pulley.c_p --values 0,1e5,2e5 "${SHORT[@]}" --fields-points 11 --out sw -q
 run report sw -q
+split_svgs sw/report.html
 check_figure sw/report.html "Q_total: sum of squares" 6
 check_figure sw/report.html "S_total: standard deviation" 6
 check_figure sw/report.html "largest lateral displacement" 6
@@ -167,12 +173,16 @@ missing=""
 for d in st/report.html st/variants/tensioned/report.html st/damping-sweep/report.html st/running-speed/v-2/report.html; do
     [ -s "$d" ] || missing="$missing $d"
 done
-if [ -z "$missing" ] && grep -q "The paper's claims, checked" st/report.html &&
-   [ "$(svgs st/report.html | grep -c 'class="legend"')" -ge 5 ]; then
+if [ -z "$missing" ] && grep -q 'claims, checked' st/report.html &&
+   [ "$(split_svgs st/report.html; grep -l 'class="legend"' st/report.html.svg/*.svg | wc -l)" -ge 5 ]; then
     ok "short study: reports written, claims table and overlays with legends in the study's"
 else
     fail "short study: missing$missing"
 fi
+
+check_figure st/report.html "ascending conveyance C1: dynamic longitudinal displacement" 500
+check_figure st/report.html "longitudinal natural frequencies along the trip, V_max = 2 m/s" 50
+check_figure st/report.html "Q_total: sum of squares" 3
 
 # ---- 5. the study's report in headless Chromium --------------------------------------------
 
