@@ -14,7 +14,9 @@
 #include "hd_rundir.h"
 #include "hd_scenario.h"
 
-#define MAX_COLS_MAP 360   /* time columns of a colour map: one per 2.3 px of the plot */
+#define MAX_COLS_MAP 360   /* time columns of a scalogram: one per 2.3 px of the plot */
+#define MAX_COLS_FIELD 240 /* of a rope field map, whose rows vary less along time */
+#define MAX_ROWS_FIELD 64  /* rope grid points drawn per side */
 
 /* A time-series column scaled into a new array (the charts take plain arrays). */
 static double *column(const hd_rundir *r, const char *name, double scale)
@@ -100,17 +102,20 @@ static void field_maps(hd_strbuf *b, const hd_rundir *r)
         hd_html_para(b, err.msg);
         return;
     }
-    int P = v.points, nx = v.n_t < MAX_COLS_MAP ? v.n_t : MAX_COLS_MAP;
-    int rows_all = 2 * P - 1, rstep = (rows_all + 99) / 100;
-    static const char *side_name[2] = {"left side (C1): drum 0, conveyance 0.5, pulley 1",
-                                       "right side (C2): drum 0, conveyance 0.5, pulley 1"};
+    int P = v.points, nx = v.n_t < MAX_COLS_FIELD ? v.n_t : MAX_COLS_FIELD;
+    int rows_all = 2 * P - 1;
+    static const char *side_name[2] = {"left side (C1)", "right side (C2)"};
     for (int side = 0; side < 2; side++) {
         int has_comp = 0, has = 0;
         for (int s = 0; s < 4; s++)
             if (v.u[s] && hd_loop_side(s) == side) has = 1, has_comp |= (s == 1 || s == 2);
         if (!has) continue;
         int rows = has_comp ? rows_all : P;    /* the traditional loop stops at the conveyance */
-        int ny = (rows + rstep - 1) / rstep;
+        /* every rstep-th grid row, rstep dividing rows - 1 so that both ends (drum and pulley
+         * or conveyance) are drawn */
+        int rstep = (rows - 1 + MAX_ROWS_FIELD - 2) / (MAX_ROWS_FIELD - 1);
+        while ((rows - 1) % rstep) rstep++;
+        int ny = (rows - 1) / rstep + 1;
         double *z = malloc((size_t)nx * ny * sizeof *z), *ye = malloc((size_t)(ny + 1) * sizeof *ye);
         if (!z || !ye) {
             free(z), free(ye);
@@ -118,7 +123,7 @@ static void field_maps(hd_strbuf *b, const hd_rundir *r)
         }
         double h = 1.0 / (2 * (P - 1)), zmax = 0;
         for (int q = 0; q < nx * ny; q++) z[q] = NAN;
-        for (int q = 0; q <= ny; q++) ye[q] = fmin(fmax((q * rstep - 0.5) * h, 0), (rows - 1) * h);
+        for (int q = 0; q <= ny; q++) ye[q] = fmin(fmax((q - 0.5) * rstep * h, 0), (rows - 1) * h);
         for (int s = 0; s < 4; s++) {
             if (!v.u[s] || hd_loop_side(s) != side) continue;
             for (int j = 0; j < P; j++) {
@@ -136,7 +141,8 @@ static void field_maps(hd_strbuf *b, const hd_rundir *r)
         if (!(zmax > 0)) zmax = 1;
         double t0 = v.t[0], t1 = v.t[(long)(v.n_t - 1) * v.t_stride], dtc = nx > 1 ? (t1 - t0) / (nx - 1) : 1;
         char title[160];
-        snprintf(title, sizeof title, "dynamic longitudinal rope displacement, %s", side_name[side]);
+        snprintf(title, sizeof title, "dynamic longitudinal rope displacement, %s: drum 0, conveyance 0.5%s", side_name[side],
+                 has_comp ? ", pulley 1" : "");
         hd_heatmap hm = {title, "t [s]", "position along the loop side [-]", "u [mm]", 0, nx, ny, t0 - dtc / 2, t1 + dtc / 2, ye, z,
                          -zmax, zmax, HD_CMAP_RDBU, NULL, 0, NULL, 0, 0};
         hd_html_figure_begin(b, 0);
@@ -247,7 +253,10 @@ static void spectrum_chart(hd_strbuf *b, const char *ch, const hd_channel_analys
         free(f), free(amp);
         return;
     }
-    for (int k = 0; k < nb; k++) f[k] = k * a->spec.df, amp[k] = a->spec.amp[k] * 1e3;
+    double ymax = 0;
+    for (int k = 0; k < nb; k++) f[k] = k * a->spec.df, amp[k] = a->spec.amp[k] * 1e3, ymax = fmax(ymax, amp[k]);
+    /* the peaks' amplitudes are corrected for scalloping and can stand above every bin */
+    for (int k = 0; k < a->n_peaks; k++) ymax = fmax(ymax, a->peak[k].amp * 1e3);
     hd_series s = {ch, f, amp, nb, 1, 1, HD_STYLE_LINE, 0, 0};
     hd_pmark pm[HD_MAX_PEAKS];
     char lab[HD_MAX_PEAKS][24];
@@ -261,7 +270,7 @@ static void spectrum_chart(hd_strbuf *b, const char *ch, const hd_channel_analys
     snprintf(title, sizeof title, "amplitude spectrum of %s (detrended, Hann window)", ch);
     hd_chart c = hd_chart_init(title, "frequency [Hz]", "amplitude [mm]");
     c.series = &s, c.n_series = 1, c.pmark = pm, c.n_pmark = a->n_peaks, c.vmark = &vm, c.n_vmark = isfinite(a->f_exc);
-    c.xmin = 0, c.xmax = o->cwt.fmax, c.ymin = 0;
+    c.xmin = 0, c.xmax = o->cwt.fmax, c.ymin = 0, c.ymax = ymax > 0 ? 1.12 * ymax : 1;
     c.height = 300;
     hd_html_figure_begin(b, 0);
     hd_chart_svg(b, &c);
