@@ -64,9 +64,18 @@ int hd_axis_ticks(double lo, double hi, int log_axis, double *out, int max)
     return n;
 }
 
-static void tick_label(char *buf, size_t size, double v)
+/* Enough significant digits to tell neighbouring ticks apart (step apart), at least 1. */
+static void tick_label_p(char *buf, size_t size, double v, double step)
 {
-    snprintf(buf, size, "%g", v);
+    int digits = 6;
+    if (step > 0 && v != 0) digits = (int)ceil(log10(fabs(v) / step) + 1e-9) + 1;
+    if (digits < 1) digits = 1;
+    if (digits > 12) digits = 12;
+    if (digits < 6 && step > 0 && fabs(v) >= step) {
+        /* %g's default 6 digits, unless fewer cannot separate the ticks */
+        digits = 6;
+    }
+    snprintf(buf, size, "%.*g", digits, v);
     /* "1e+06" reads worse than "1e6" */
     char *e = strstr(buf, "e+");
     if (e) {
@@ -74,6 +83,11 @@ static void tick_label(char *buf, size_t size, double v)
         while (e[1] == '0' && e[2]) memmove(e + 1, e + 2, strlen(e + 2) + 1);
     }
 }
+
+static void tick_label(char *buf, size_t size, double v) { tick_label_p(buf, size, v, 0); }
+
+/* The step between ticks t[0..n) (0 when fewer than two, or a log axis). */
+static double tick_step(const double *t, int n, int log_axis) { return n > 1 && !log_axis ? t[1] - t[0] : 0; }
 
 static void data_range(const hd_series *s, int n_series, int want_x, int log_axis, double *lo, double *hi)
 {
@@ -120,12 +134,13 @@ static void axes(hd_strbuf *b, const axis_map *ax, const axis_map *ay, const cha
                  ax->p1 - ax->p0, ay->p0 - ay->p1);
     hd_sb_puts(b, "<g class=\"ticks\" fill=\"#222\">\n");
     n = hd_axis_ticks(ax->lo, ax->hi, ax->log, t, 32);
+    double sx = tick_step(t, n, ax->log), sy = tick_step(t + 32, m, ay->log);
     for (int k = 0; k < n; k++) {
-        tick_label(lab, sizeof lab, t[k]);
+        tick_label_p(lab, sizeof lab, t[k], sx);
         hd_sb_printf(b, "<text class=\"tick\" x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">%s</text>\n", map(ax, t[k]), ay->p0 + 18, lab);
     }
     for (int k = 0; k < m; k++) {
-        tick_label(lab, sizeof lab, t[32 + k]);
+        tick_label_p(lab, sizeof lab, t[32 + k], sy);
         hd_sb_printf(b, "<text class=\"tick\" x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">%s</text>\n", ax->p0 - 8, map(ay, t[32 + k]) + 4, lab);
     }
     hd_sb_puts(b, "</g>\n");
@@ -256,7 +271,7 @@ hd_chart hd_chart_init(const char *title, const char *xlabel, const char *ylabel
 void hd_chart_svg(hd_strbuf *b, const hd_chart *c)
 {
     int w = c->width ? c->width : 960, h = c->height ? c->height : 340, id = next_id();
-    axis_map ax = {0, 0, c->xlog, 80, w - 20.0}, ay = {0, 0, c->ylog, h - 50.0, 46};
+    axis_map ax = {0, 0, c->xlog, 80, w - 34.0}, ay = {0, 0, c->ylog, h - 50.0, 46};
     data_range(c->series, c->n_series, 1, c->xlog, &ax.lo, &ax.hi);
     data_range(c->series, c->n_series, 0, c->ylog, &ay.lo, &ay.hi);
     if (!c->ylog && isnan(c->ymin)) {
@@ -270,6 +285,12 @@ void hd_chart_svg(hd_strbuf *b, const hd_chart *c)
     if (!isnan(c->ymax)) ay.hi = c->ymax;
     if (!(ax.hi > ax.lo)) ax.hi = ax.lo + 1;
     if (!(ay.hi > ay.lo)) ay.hi = ay.lo + 1;
+    /* a nearly constant curve: show it flat in a range of 1 % rather than its round-off */
+    double mag = fmax(fabs(ay.lo), fabs(ay.hi));
+    if (!c->ylog && ay.hi - ay.lo < 1e-4 * mag) {
+        double mid = (ay.lo + ay.hi) / 2;
+        ay.lo = mid - 0.01 * mag, ay.hi = mid + 0.01 * mag;
+    }
     svg_open(b, w, h, c->title, id);
     legend(b, c->series, c->n_series, ax.p0, 38);
     clip_def(b, id, &ax, &ay);

@@ -179,8 +179,10 @@ hd_status hd_report_modes_section(hd_strbuf *b, const char *dir, hd_error *err)
                 pm[np] = (hd_pmark){ct[k], cf[k], lab[np]};
                 np++;
             }
-        char title[160];
-        snprintf(title, sizeof title, "longitudinal natural frequencies along the trip, V_max = %g m/s", vlist[q]);
+        char title[300];
+        const char *slash = strrchr(dir, '/');
+        snprintf(title, sizeof title, "longitudinal natural frequencies along the trip, V_max = %g m/s (%.100s)", vlist[q],
+                 slash ? slash + 1 : dir);
         hd_chart c = hd_chart_init(title, "t [s]", "frequency [Hz]");
         c.series = s, c.n_series = n, c.pmark = pm, c.n_pmark = np, c.ymin = 0, c.ymax = fmax(3.3 * fe_max, 1.2 * u2max);
         c.height = 400;
