@@ -10,6 +10,7 @@ endif()
 
 option(HD_WERROR "Treat compiler warnings as errors" OFF)
 option(HD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HD_WITH_MPI "hoistdyn sweep spreads its runs over MPI ranks under mpirun (Open MPI)" OFF)
 
 add_compile_options(-Wall -Wextra -Wshadow -Wno-unused-parameter
                     $<$<COMPILE_LANGUAGE:C>:-Wstrict-prototypes>

@@ -1,0 +1,28 @@
+/* campaign_output.h - the results of a finished campaign, made from its journal alone (so a
+ * resumed campaign's sweep.csv is byte for byte an uninterrupted one's, wall times apart):
+ * DIR/sweep.csv (one row per run, in run order), DIR/sweep.json (the plan, counts, timings,
+ * failures, and the statistics of a sampled campaign) and the summary on stdout. */
+#ifndef CAMPAIGN_OUTPUT_H
+#define CAMPAIGN_OUTPUT_H
+
+#include "campaign_journal.h"
+#include "campaign_plan.h"
+
+typedef struct {
+    const campaign_plan *plan;
+    const hd_scenario *base;
+    const campaign_journal *j;
+    const char *dir;
+    long made;          /* runs made by this command (the rest came from the journal) */
+    int workers;        /* local worker processes, or MPI ranks */
+    int mpi;            /* 1: under MPI */
+    double wall;        /* of this command */
+} campaign_result;
+
+/* Atomic writes of sweep.csv and sweep.json; 0 on success. */
+int campaign_write(const campaign_result *r);
+
+/* The table (grids) or the statistics (samples), and the failed runs. */
+void campaign_print(const campaign_result *r);
+
+#endif

@@ -1,0 +1,363 @@
+/* The campaign's runs. A grid run index is a mixed-radix number whose first digit is the
+ * first --vary key (it varies slowest, like the outermost of nested loops); a sampled run's
+ * values are draws keyed by (seed, run index, key index). */
+#include "campaign_plan.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "campaign_draw.h"
+#include "hd_error.h"
+
+#define ERR "hoistdyn sweep: "
+
+/* ---- lists and ranges of values --------------------------------------------------------- */
+
+/* One number of the list, the whole token; blanks around it allowed. */
+static int parse_number(const char *p, const char *stop, double *v)
+{
+    while (p < stop && (*p == ' ' || *p == '\t')) p++;
+    char *end;
+    errno = 0;
+    *v = strtod(p, &end);
+    while (end < stop && (*end == ' ' || *end == '\t')) end++;
+    return end != p && end == stop && isfinite(*v) ? 0 : -1;
+}
+
+static int values_error(const char *option, const char *key, const char *text, const char *why)
+{
+    fprintf(stderr,
+            ERR "%s%s%s expects numbers separated by commas (7e4,1e5) or a range start:stop:step with step "
+                "!= 0 towards stop and at most %d values; got '%s' (%s)\n",
+            option, key ? " " : "", key ? key : "", PLAN_MAX_VALUES, text, why);
+    return -1;
+}
+
+static int parse_range(const char *option, const char *key, const char *text, campaign_axis *a)
+{
+    double r[3];
+    const char *p = text;
+    for (int k = 0; k < 3; k++) {
+        const char *sep = k < 2 ? strchr(p, ':') : p + strlen(p);
+        if (!sep || parse_number(p, sep, &r[k])) return values_error(option, key, text, "not three numbers");
+        p = sep + 1;
+    }
+    if (r[2] == 0) return values_error(option, key, text, "step 0");
+    double steps = (r[1] - r[0]) / r[2];
+    /* a relative slack so that 0:8e5:1e4 includes 8e5 whatever the rounding of the quotient */
+    if (steps < -1e-9) return values_error(option, key, text, "the step leads away from stop");
+    if (!(steps < PLAN_MAX_VALUES - 1)) return values_error(option, key, text, "too many values");
+    a->n_values = (int)floor(steps + 1e-9) + 1;
+    a->values = malloc((size_t)a->n_values * sizeof *a->values);
+    if (!a->values) return values_error(option, key, text, "out of memory");
+    for (int k = 0; k < a->n_values; k++) a->values[k] = r[0] + k * r[2];   /* no rounding builds up */
+    if (fabs(a->values[a->n_values - 1] - r[1]) <= 1e-9 * fabs(r[2])) a->values[a->n_values - 1] = r[1];
+    return 0;
+}
+
+static int parse_list(const char *option, const char *key, const char *text, campaign_axis *a)
+{
+    int n = 1;
+    for (const char *p = text; *p; p++) n += *p == ',';
+    if (n > PLAN_MAX_VALUES) return values_error(option, key, text, "too many values");
+    a->values = malloc((size_t)n * sizeof *a->values);
+    if (!a->values) return values_error(option, key, text, "out of memory");
+    const char *p = text;
+    for (int k = 0; k < n; k++) {
+        const char *sep = strchr(p, ',');
+        if (!sep) sep = p + strlen(p);
+        if (parse_number(p, sep, &a->values[k])) {
+            char why[96];
+            snprintf(why, sizeof why, "item %d of %d is not a number", k + 1, n);
+            return values_error(option, key, text, why);
+        }
+        p = sep + 1;
+    }
+    a->n_values = n;
+    return 0;
+}
+
+/* ---- axes -------------------------------------------------------------------------------- */
+
+static campaign_axis *new_axis(campaign_plan *p, const char *option, const char *key, size_t key_len)
+{
+    if (p->n_axes >= PLAN_MAX_AXES) {
+        fprintf(stderr, ERR "%s: at most %d keys per campaign, got more\n", option, PLAN_MAX_AXES);
+        return NULL;
+    }
+    if (key_len == 0 || key_len >= sizeof p->axis[0].key) {
+        fprintf(stderr, ERR "%s expects KEY=..., a scenario key such as pulley.c_p (at most %zu characters), got a %s key\n",
+                option, sizeof p->axis[0].key - 1, key_len ? "longer" : "empty");
+        return NULL;
+    }
+    for (int a = 0; a < p->n_axes; a++)
+        if (strlen(p->axis[a].key) == key_len && !strncmp(p->axis[a].key, key, key_len)) {
+            fprintf(stderr, ERR "%s: key %s is given twice (each key once, by --vary, --param or --sample)\n", option,
+                    p->axis[a].key);
+            return NULL;
+        }
+    campaign_axis *a = &p->axis[p->n_axes];
+    memset(a, 0, sizeof *a);
+    memcpy(a->key, key, key_len);
+    a->key[key_len] = 0;
+    return a;
+}
+
+int plan_add_vary(campaign_plan *p, const char *option, const char *key, const char *values)
+{
+    if (!key) {   /* --vary KEY=VALUES */
+        const char *eq = strchr(values, '=');
+        if (!eq) {
+            fprintf(stderr, ERR "--vary expects KEY=LIST or KEY=START:STOP:STEP, got '%s' (no '=')\n", values);
+            return -1;
+        }
+        campaign_axis *a = new_axis(p, option, values, (size_t)(eq - values));
+        if (!a) return -1;
+        key = a->key;
+        values = eq + 1;
+    } else if (!new_axis(p, option, key, strlen(key))) {
+        return -1;
+    }
+    campaign_axis *a = &p->axis[p->n_axes];
+    a->kind = AXIS_GRID;
+    int rc = strchr(values, ':') ? parse_range(option, key, values, a) : parse_list(option, key, values, a);
+    if (rc) {
+        free(a->values);
+        return -1;
+    }
+    p->n_axes++;
+    return 0;
+}
+
+static const struct {
+    const char *name;
+    axis_kind kind;
+    const char *params;
+} distributions[] = {
+    {"uniform", AXIS_UNIFORM, "a,b with a < b"},
+    {"normal", AXIS_NORMAL, "mean,sd with sd > 0"},
+    {"lognormal", AXIS_LOGNORMAL, "mu,sigma of ln x with sigma > 0"},
+};
+
+static int sample_error(const char *text, const char *why)
+{
+    fprintf(stderr,
+            ERR "--sample expects KEY=uniform(a,b), KEY=normal(mean,sd) or KEY=lognormal(mu,sigma) (mu and sigma of "
+                "ln KEY), got '%s' (%s)\n",
+            text, why);
+    return -1;
+}
+
+int plan_add_sample(campaign_plan *p, const char *text)
+{
+    const char *eq = strchr(text, '=');
+    if (!eq) return sample_error(text, "no '='");
+    const char *open = strchr(eq, '('), *close = strrchr(eq, ')');
+    if (!open || !close || close < open || close[1]) return sample_error(text, "no (...) at the end");
+    int d = -1;
+    for (int k = 0; k < 3; k++)
+        if ((size_t)(open - eq - 1) == strlen(distributions[k].name) && !strncmp(eq + 1, distributions[k].name, (size_t)(open - eq - 1)))
+            d = k;
+    if (d < 0) return sample_error(text, "unknown distribution");
+    const char *comma = strchr(open, ',');
+    double v[2];
+    if (!comma || comma > close || parse_number(open + 1, comma, &v[0]) || parse_number(comma + 1, close, &v[1])) {
+        char why[96];
+        snprintf(why, sizeof why, "%s takes two numbers: %s", distributions[d].name, distributions[d].params);
+        return sample_error(text, why);
+    }
+    if (distributions[d].kind == AXIS_UNIFORM ? !(v[0] < v[1]) : !(v[1] > 0)) {
+        char why[96];
+        snprintf(why, sizeof why, "%s needs %s", distributions[d].name, distributions[d].params);
+        return sample_error(text, why);
+    }
+    campaign_axis *a = new_axis(p, "--sample", text, (size_t)(eq - text));
+    if (!a) return -1;
+    a->kind = distributions[d].kind;
+    a->p1 = v[0], a->p2 = v[1];
+    p->n_axes++;
+    return 0;
+}
+
+static int parse_count(const char *option, const char *text, long lo, long hi, long *out)
+{
+    char *end;
+    errno = 0;
+    long v = strtol(text, &end, 10);
+    if (end == text || *end || errno || v < lo || v > hi) {
+        fprintf(stderr, ERR "%s expects a whole number from %ld to %ld, got '%s'\n", option, lo, hi, text);
+        return -1;
+    }
+    *out = v;
+    return 0;
+}
+
+int plan_finish(campaign_plan *p, const char *samples_text, const char *seed_text)
+{
+    int grid = 0, sampled = 0;
+    for (int a = 0; a < p->n_axes; a++) {
+        if (p->axis[a].kind == AXIS_GRID) grid++;
+        else sampled++;
+    }
+    if (!grid && !sampled) {
+        fprintf(stderr, ERR "nothing to vary: give --vary KEY=LIST, --param KEY --values LIST, or --sample "
+                            "KEY=DIST with --samples N (see hoistdyn sweep --help)\n");
+        return -1;
+    }
+    if (grid && sampled) {
+        fprintf(stderr, ERR "a campaign is a grid (--vary, --param) or a random sample (--sample), got both; fix "
+                            "the grid keys with --set and sample the others\n");
+        return -1;
+    }
+    if (grid && (samples_text || seed_text)) {
+        fprintf(stderr, ERR "--samples and --seed belong to --sample; got them with a grid (--vary)\n");
+        return -1;
+    }
+    p->sampled = sampled > 0;
+    if (p->sampled) {
+        if (!samples_text) {
+            fprintf(stderr, ERR "--sample needs --samples N (the number of runs)\n");
+            return -1;
+        }
+        long seed = 1;
+        if (parse_count("--samples", samples_text, 1, PLAN_MAX_RUNS, &p->n_samples)) return -1;
+        if (seed_text && parse_count("--seed", seed_text, 0, 0x7fffffffL, &seed)) return -1;
+        p->seed = (uint64_t)seed;
+        p->n_runs = p->n_samples;
+        return 0;
+    }
+    double runs = 1;
+    for (int a = 0; a < p->n_axes; a++) runs *= p->axis[a].n_values;
+    if (runs > PLAN_MAX_RUNS) {
+        fprintf(stderr, ERR "--vary: the grid has %.0f runs (the product of the lists' lengths), at most %d\n", runs,
+                PLAN_MAX_RUNS);
+        return -1;
+    }
+    p->n_runs = (long)runs;
+    return 0;
+}
+
+void plan_free(campaign_plan *p)
+{
+    for (int a = 0; a < p->n_axes; a++) free(p->axis[a].values);
+    p->n_axes = 0;
+}
+
+double plan_value(const campaign_plan *p, long r, int a)
+{
+    const campaign_axis *x = &p->axis[a];
+    switch (x->kind) {
+    case AXIS_GRID: {
+        long stride = 1;
+        for (int b = p->n_axes - 1; b > a; b--) stride *= p->axis[b].n_values;
+        return x->values[(r / stride) % x->n_values];
+    }
+    case AXIS_UNIFORM: return x->p1 + (x->p2 - x->p1) * draw_open01(p->seed, (uint64_t)r, (uint32_t)a, 0);
+    case AXIS_NORMAL: return x->p1 + x->p2 * draw_std_normal(p->seed, (uint64_t)r, (uint32_t)a);
+    case AXIS_LOGNORMAL: return exp(x->p1 + x->p2 * draw_std_normal(p->seed, (uint64_t)r, (uint32_t)a));
+    }
+    return NAN;
+}
+
+/* ---- scenarios -------------------------------------------------------------------------- */
+
+/* hd_scenario_set's messages start with the option they came from ("--set: "); not here. */
+static const char *without_origin(const char *msg)
+{
+    return strncmp(msg, "--set: ", 7) ? msg : msg + 7;
+}
+
+int plan_scenario(const campaign_plan *p, const hd_scenario *base, long r, hd_scenario *sc, char *msg, size_t size)
+{
+    hd_error err = {0};
+    *sc = *base;
+    for (int a = 0; a < p->n_axes; a++) {
+        char num[64], assignment[256];
+        hd_scenario_format_number(num, sizeof num, plan_value(p, r, a));
+        snprintf(assignment, sizeof assignment, "%s=%s", p->axis[a].key, num);
+        if (hd_scenario_set(sc, assignment, &err) != HD_OK) {
+            snprintf(msg, size, "%s", without_origin(err.msg));
+            return -1;
+        }
+    }
+    if (hd_scenario_validate(sc, &err) != HD_OK) {
+        snprintf(msg, size, "%s", err.msg);
+        return -1;
+    }
+    return 0;
+}
+
+static void run_values(const campaign_plan *p, long r, char *buf, size_t size)
+{
+    buf[0] = 0;
+    for (int a = 0; a < p->n_axes; a++) {
+        char num[64];
+        hd_scenario_format_number(num, sizeof num, plan_value(p, r, a));
+        hd_strappend(buf, size, "%s%s = %s", a ? ", " : "", p->axis[a].key, num);
+    }
+}
+
+int plan_check_all(const campaign_plan *p, const hd_scenario *base)
+{
+    hd_scenario *sc = malloc(sizeof *sc);
+    if (!sc) {
+        fprintf(stderr, ERR "out of memory\n");
+        return -1;
+    }
+    char msg[1024], values[1024];
+    int bad = 0;
+    for (long r = 0; r < p->n_runs && !bad; r++) {
+        if (plan_scenario(p, base, r, sc, msg, sizeof msg) == 0) continue;
+        bad = -1;
+        run_values(p, r, values, sizeof values);
+        if (strstr(msg, "unknown key") || strstr(msg, "unknown group") || strstr(msg, "group.name"))
+            fprintf(stderr, ERR "%s: %s\n", p->sampled ? "--sample" : "--vary/--param", msg);
+        else
+            fprintf(stderr, ERR "run %ld of %ld (%s): %s%s\n", r + 1, p->n_runs, values, msg,
+                    p->sampled ? " (narrow the distribution, or sample a lognormal for a positive key)" : "");
+    }
+    free(sc);
+    return bad;
+}
+
+void plan_axis_describe(const campaign_axis *a, char *buf, size_t size)
+{
+    char x[64], y[64];
+    hd_scenario_format_number(x, sizeof x, a->p1);
+    hd_scenario_format_number(y, sizeof y, a->p2);
+    switch (a->kind) {
+    case AXIS_GRID: snprintf(buf, size, "grid of %d values", a->n_values); break;
+    case AXIS_UNIFORM: snprintf(buf, size, "uniform(%s,%s)", x, y); break;
+    case AXIS_NORMAL: snprintf(buf, size, "normal(%s,%s)", x, y); break;
+    case AXIS_LOGNORMAL: snprintf(buf, size, "lognormal(%s,%s)", x, y); break;
+    }
+}
+
+char *plan_identity(const campaign_plan *p, const hd_scenario *base)
+{
+    char *sj = hd_scenario_to_json(base);
+    size_t size = (sj ? strlen(sj) : 0) + 256;
+    for (int a = 0; a < p->n_axes; a++) size += 200 + (size_t)p->axis[a].n_values * 26;
+    char *t = malloc(size);
+    if (!t) {
+        free(sj);
+        return NULL;
+    }
+    size_t n = (size_t)snprintf(t, size, "hoistdyn %s campaign\nscenario %s\n", HD_VERSION, sj ? sj : "?");
+    free(sj);
+    if (p->sampled) n += (size_t)snprintf(t + n, size - n, "samples %ld seed %llu\n", p->n_samples, (unsigned long long)p->seed);
+    for (int a = 0; a < p->n_axes; a++) {
+        char d[128];
+        plan_axis_describe(&p->axis[a], d, sizeof d);
+        n += (size_t)snprintf(t + n, size - n, "key %s %s", p->axis[a].key, d);
+        for (int k = 0; k < p->axis[a].n_values; k++) {
+            char num[64];
+            hd_scenario_format_number(num, sizeof num, p->axis[a].values[k]);
+            n += (size_t)snprintf(t + n, size - n, "%c%s", k ? ',' : ' ', num);
+        }
+        n += (size_t)snprintf(t + n, size - n, "\n");
+    }
+    return t;
+}

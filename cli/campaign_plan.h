@@ -1,0 +1,61 @@
+/* campaign_plan.h - what a campaign runs: the keys it varies (a grid: the cartesian product
+ * of --vary lists, or --param/--values) or samples (--sample KEY=DIST, --samples N, --seed S),
+ * the number of runs, the value of every key in every run and the scenario of a run. A run is
+ * named by its index alone; everything about it follows from the plan, so any process that
+ * holds the plan can run any index. */
+#ifndef CAMPAIGN_PLAN_H
+#define CAMPAIGN_PLAN_H
+
+#include <stdint.h>
+#include <stdio.h>
+
+#include "hd_scenario.h"
+
+#define PLAN_MAX_AXES 16
+#define PLAN_MAX_VALUES 100000   /* values of one --vary key */
+#define PLAN_MAX_RUNS 1000000    /* runs of a campaign */
+
+typedef enum { AXIS_GRID, AXIS_UNIFORM, AXIS_NORMAL, AXIS_LOGNORMAL } axis_kind;
+
+typedef struct {
+    char key[128];
+    axis_kind kind;
+    double *values;   /* AXIS_GRID: n_values values, in the order given */
+    int n_values;
+    double p1, p2;    /* uniform(a, b); normal(mean, sd); lognormal(mu, sigma) of ln x */
+} campaign_axis;
+
+typedef struct {
+    campaign_axis axis[PLAN_MAX_AXES];
+    int n_axes;
+    int sampled;        /* 1: --sample axes, n_samples runs; 0: a grid */
+    long n_samples;
+    uint64_t seed;
+    long n_runs;
+} campaign_plan;
+
+/* Each returns 0, or prints what was expected and what was given and returns -1. */
+int plan_add_vary(campaign_plan *p, const char *option, const char *key, const char *values);
+int plan_add_sample(campaign_plan *p, const char *text);
+/* Checks the combination (grid or samples, not both) and counts the runs. */
+int plan_finish(campaign_plan *p, const char *samples_text, const char *seed_text);
+void plan_free(campaign_plan *p);
+
+/* The value of axis a in run r. */
+double plan_value(const campaign_plan *p, long r, int a);
+
+/* base with every key of run r applied, validated. 0, or -1 with the message in msg. */
+int plan_scenario(const campaign_plan *p, const hd_scenario *base, long r, hd_scenario *sc, char *msg, size_t size);
+
+/* Every run's scenario is checked before anything runs: prints the first bad one (naming the
+ * run and its values) and returns -1. */
+int plan_check_all(const campaign_plan *p, const hd_scenario *base);
+
+/* A text that identifies the campaign: the base scenario, the axes with their values or
+ * distributions, samples and seed. Two commands with the same text make the same runs. */
+char *plan_identity(const campaign_plan *p, const hd_scenario *base);
+
+/* "uniform(1,2)" etc. for sweep.json and the summary. */
+void plan_axis_describe(const campaign_axis *a, char *buf, size_t size);
+
+#endif
