@@ -33,6 +33,9 @@ find_library(COLAMD_LIBRARY colamd REQUIRED)
 find_library(BTF_LIBRARY btf REQUIRED)
 find_library(SSCONFIG_LIBRARY suitesparseconfig REQUIRED)
 find_package(LAPACK REQUIRED)
+if(HD_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS C)   # MPIEXEC_EXECUTABLE: also the tests' mpirun
+endif()
 
 include(GNUInstallDirs)
 set(HD_PLUGIN_BUILD_DIR ${CMAKE_BINARY_DIR}/plugins)

@@ -4,7 +4,6 @@ add_executable(hoistdyn main.c cli_common.c cmd_run.c cmd_modes.c cmd_backends.c
 target_link_libraries(hoistdyn hoistdyn_core hoistdyn_backends hoistdyn_analysis)
 # Campaigns over MPI ranks (campaign_mpi.c); without it sweep uses local worker processes only.
 if(HD_WITH_MPI)
-  find_package(MPI REQUIRED COMPONENTS C)
   target_link_libraries(hoistdyn MPI::MPI_C)
   target_compile_definitions(hoistdyn PRIVATE HD_WITH_MPI)
 endif()

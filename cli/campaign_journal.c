@@ -91,7 +91,7 @@ static int parse_row(char *line, size_t len, long n_runs, campaign_row *row)
     if (!mark || line + len - mark != 17) return -1;
     char *end;
     uint64_t sum = strtoull(mark + 1, &end, 16);
-    if (end != line + len || sum != hash_n(line, (size_t)(mark - line))) return -1;
+    if (end != line + len || sum != hash_n(line, (size_t)(mark - 1 - line))) return -1;
     mark[-1] = 0;   /* the message ends before " #" */
     memset(row, 0, sizeof *row);
     char *p = line;

@@ -33,14 +33,19 @@ static void on_signal(int sig)
     raise(sig);
 }
 
+static const int handled[3] = {SIGINT, SIGTERM, SIGHUP};
+static int installed[3];   /* 1: our handler; 0: the disposition we were given stays */
+
+/* A signal that was ignored when we started (nohup, a background job) stays ignored. */
 void pool_install_signal_handlers(void)
 {
-    struct sigaction sa;
+    struct sigaction sa, old;
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_signal;
     sigemptyset(&sa.sa_mask);
-    const int sigs[] = {SIGINT, SIGTERM, SIGHUP};
-    for (int k = 0; k < 3; k++) sigaction(sigs[k], &sa, NULL);
+    for (int k = 0; k < 3; k++)
+        if (sigaction(handled[k], NULL, &old) == 0 && old.sa_handler != SIG_IGN)
+            installed[k] = sigaction(handled[k], &sa, NULL) == 0;
 }
 
 typedef struct {
@@ -64,9 +69,8 @@ static void die_with(pid_t parent)
 {
     prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (getppid() != parent) _exit(1);
-    signal(SIGINT, SIG_DFL);   /* the coordinator's handlers are not the worker's */
-    signal(SIGTERM, SIG_DFL);
-    signal(SIGHUP, SIG_DFL);
+    for (int k = 0; k < 3; k++)   /* the coordinator's handlers are not the worker's */
+        if (installed[k]) signal(handled[k], SIG_DFL);
 }
 
 static int reap(int n)

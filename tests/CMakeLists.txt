@@ -46,3 +46,16 @@ target_link_libraries(test_traditional hd_fixtures hd_ref hoistdyn_core)
 add_test(NAME traditional COMMAND test_traditional $<TARGET_FILE:hoistdyn>)
 hd_test(resonance)
 add_test(NAME sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.sh $<TARGET_FILE:hoistdyn>)
+# design campaigns: the statistics on known answers, then the campaign tests (grid, resume
+# after kill -9, failed runs, samples; with MPI when the build has it) with the statistics
+# of a 200-sample campaign checked by the same program against a direct computation
+add_executable(test_campaign_stats test_campaign_stats.c ${CMAKE_SOURCE_DIR}/cli/campaign_stats.c)
+target_include_directories(test_campaign_stats PRIVATE ${CMAKE_SOURCE_DIR}/cli)
+target_link_libraries(test_campaign_stats PkgConfig::CJSON ${LAPACK_LIBRARIES} m)
+add_test(NAME campaign_stats COMMAND test_campaign_stats)
+set(HD_TEST_MPIRUN "")
+if(HD_WITH_MPI)
+  set(HD_TEST_MPIRUN ${MPIEXEC_EXECUTABLE})
+endif()
+add_test(NAME campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.sh $<TARGET_FILE:hoistdyn>
+         $<TARGET_FILE:test_campaign_stats> ${HD_TEST_MPIRUN})
