@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# hoistdyn sweep: a small damping sweep (rows, header, Q_total falling with c_p), the range
-# form, the same rows from one process and from two workers, and refusals: bad keys, ranges
-# and values exit 2 before anything runs and create no output folder; a run that fails
-# numerically exits 1 and writes nothing.
+# hoistdyn sweep, the one-key form --param/--values: a small damping sweep (rows, header,
+# Q_total falling with c_p), the range form, the same rows from one process and from two
+# workers, refusals (bad keys, ranges, values, distributions and combinations exit 2 before
+# anything runs and create no output folder), a run that fails numerically (exit 3, its row
+# carries the error); and the workers die with the sweep: kill -9, SIGTERM, SIGINT of the
+# sweep and Ctrl-C (SIGINT to its process group) leave no worker running.
+# tests/test_campaign.sh covers grids of several keys, samples, resuming and MPI.
 # Usage: test_sweep.sh /path/to/hoistdyn        Needs only bash, coreutils, grep and awk.
 set -u
 
@@ -31,7 +34,7 @@ fi
 run sweep --param pulley.c_p --values 0,2e5 "${SMALL[@]}" --jobs 2 --out list
 header=$(head -n 1 list/sweep.csv 2>/dev/null)
 rows=$(($(wc -l <list/sweep.csv 2>/dev/null || echo 1) - 1))
-if [ $rc -eq 0 ] && [ "$rows" -eq 2 ] && [[ $header == value,max_abs_C1_U_dyn,*Q_total,S_total,* ]]; then
+if [ $rc -eq 0 ] && [ "$rows" -eq 2 ] && [[ $header == run,pulley.c_p,status,max_abs_C1_U_dyn,*Q_total,S_total,*,t_reached,error ]]; then
     ok "list 0,2e5: exit 0, sweep.csv with the header and $rows rows"
 else
     fail "list 0,2e5: exit $rc, $rows rows, header '$header', stderr '$(first_err)'"
@@ -42,13 +45,13 @@ if [ -s list/sweep.json ] && grep -q '"param":[[:space:]]*"pulley.c_p"' list/swe
 else
     fail "sweep.json missing or incomplete"
 fi
-stray=$(find list -mindepth 1 ! -name sweep.csv ! -name sweep.json -printf '%f ')
-if [ -z "$stray" ] && [ ! -s err.txt ]; then
-    ok "only sweep.csv and sweep.json written, no temporaries; no progress on a non-terminal"
+stray=$(find list -mindepth 1 ! -name sweep.csv ! -name sweep.json ! -name campaign.journal -printf '%f ')
+if [ -z "$stray" ] && [ ! -s err.txt ] && [ "$(grep -c '^R ' list/campaign.journal)" -eq 2 ]; then
+    ok "only sweep.csv, sweep.json and the journal (2 rows) written, no temporaries; no progress on a non-terminal"
 else
     fail "stray files: '$stray'; stderr '$(first_err)'"
 fi
-if grep -q 'pulley.c_p: 2 values' out.txt; then
+if grep -q 'grid of 2 runs' out.txt && grep -q 'pulley.c_p' out.txt; then
     ok "summary table on stdout: $(head -n 1 out.txt)"
 else
     fail "no summary on stdout"
@@ -70,7 +73,7 @@ fi
 # ---- 3. the range form, in one process --------------------------------------------------
 
 run sweep --param pulley.c_p --values 0:1e5:5e4 "${SMALL[@]}" --jobs 1 --out range
-vals=$(awk -F, 'NR > 1 { printf "%s ", $1 }' range/sweep.csv 2>/dev/null)
+vals=$(awk -F, 'NR > 1 { printf "%s ", $2 }' range/sweep.csv 2>/dev/null)
 if [ $rc -eq 0 ] && [ "$vals" = "0 50000 100000 " ]; then
     ok "range 0:1e5:5e4: the values $vals"
 else
@@ -116,15 +119,68 @@ refuse 'pulley.c_p|>= 0|-1'               --param pulley.c_p --values 0,-1
 refuse '0,abc|not a number'               --param pulley.c_p --values 0,abc
 refuse 'pulley.c_p|>= 0|-1'               --param pulley.F_T --values 7e4 --set pulley.c_p=-1
 refuse 'required'                         --param pulley.c_p
+refuse 'nothing to vary'
+refuse "no '='"                           --vary pulley.c_p
+refuse 'unknown distribution'             --sample 'pulley.c_p=gauss(0,1)' --samples 3
+refuse 'a < b'                            --sample 'pulley.c_p=uniform(2,1)' --samples 3
+refuse 'needs --samples'                  --sample 'pulley.c_p=uniform(0,1)'
+refuse 'both'                             --vary pulley.F_T=7e4 --sample 'pulley.c_p=uniform(0,1)' --samples 3
+refuse 'pulley.c_p|twice'                 --vary pulley.c_p=0 --param pulley.c_p --values 1
+refuse 'run 2 of 4|pulley.F_T = 70000, pulley.c_p = -1' --vary pulley.F_T=7e4,1e5 --vary pulley.c_p=0,-1
+refuse 'pulley.c_p|lognormal'             --sample 'pulley.c_p=normal(0,1e4)' --samples 50
 
-# ---- 5. a numerical failure: exit 1, nothing written ------------------------------------
+# ---- 5. a numerical failure: its row carries the error, exit 3 -------------------------
 
 run sweep --param numerics.newton_max_iter --values 12,1 "${SMALL[@]}" --out failing
-if [ $rc -eq 1 ] && [ ! -e failing ] && grep -q 'numerics.newton_max_iter = 1) failed after reaching t = ' err.txt &&
-   grep -q 'Newton did not converge' err.txt; then
-    ok "a failing run: exit 1, no folder, value, time and reason: $(first_err | cut -c1-120)..."
+st=$(awk -F, 'NR > 1 { printf "%s ", $3 }' failing/sweep.csv 2>/dev/null)
+if [ $rc -eq 3 ] && [ "$st" = "ok failed " ] && grep -q '^2,1,failed,.*"step from t = .*Newton did not converge' failing/sweep.csv &&
+   grep -q '1 of 2 runs failed' err.txt && grep -q 'run 2 failed at t = ' out.txt; then
+    ok "a failing run: exit 3, its row has the error, the other row its results: $(first_err)"
 else
-    fail "a failing run: exit $rc, folder $([ -e failing ] && echo created || echo absent), '$(first_err)'"
+    fail "a failing run: exit $rc, status '$st', '$(first_err)'"
 fi
+
+# ---- 6. the workers die with the sweep --------------------------------------------------
+
+# 200 runs of about 0.1 s: minutes of work if the workers outlived the sweep.
+LONG=(--param pulley.c_p --values 0:1.99e6:1e4 --set geometry.l1_final=820 --set motion.v_max=3
+      --set numerics.h=0.005 --set output.rate=50 --set output.field_rate=10 --fields-points 5 --jobs 2 -q)
+# gone PID...: 0 when none of the processes is left within 5 s
+gone() {
+    local i p left
+    for ((i = 0; i < 100; i++)); do
+        left=0
+        for p in "$@"; do kill -0 "$p" 2>/dev/null && left=1; done
+        [ $left -eq 0 ] && return 0
+        sleep 0.05
+    done
+    return 1
+}
+# signal HOW: the sweep started in its own process group; HOW is "-SIG" (to the sweep) or
+# "-SIG group" (to its process group, as the terminal does on Ctrl-C)
+signal_test() {
+    local sig=$1 target=${2:-} want=$3 pid workers i w
+    # a background job of a script starts with SIGINT ignored; a terminal's job does not
+    setsid env --default-signal=INT "$B" sweep "${LONG[@]}" --out "sig$sig$target" >/dev/null 2>&1 &
+    pid=$!
+    for ((i = 0; i < 600; i++)); do
+        workers=$(pgrep -P $pid | tr '\n' ' ')
+        [ "$(wc -w <<<"$workers")" -ge 2 ] && break
+        sleep 0.05
+    done
+    if [ "$target" = group ]; then kill "$sig" -- -$pid; else kill "$sig" $pid; fi
+    wait $pid
+    local prc=$?
+    if [ -n "$workers" ] && gone $workers && [ $prc -eq "$want" ]; then
+        ok "kill $sig ${target:+to the process group }of sweep --jobs 2: exit $prc, both workers ($workers) gone"
+    else
+        fail "kill $sig ${target:+to the process group }of sweep --jobs 2: exit $prc (want $want), workers '$workers' still running"
+        for w in $workers; do kill -9 "$w" 2>/dev/null; done
+    fi
+}
+signal_test -KILL "" 137
+signal_test -TERM "" 143
+signal_test -INT "" 130
+signal_test -INT group 130
 
 finish
