@@ -33,6 +33,19 @@ static uint64_t hash_n(const char *text, size_t n)
     return h;
 }
 
+uint64_t journal_build_id(void)
+{
+    FILE *f = fopen("/proc/self/exe", "rb");
+    if (!f) return 0;
+    uint64_t h = 0xcbf29ce484222325ull;
+    unsigned char buf[65536];
+    size_t n;
+    while ((n = fread(buf, 1, sizeof buf, f)) > 0)
+        for (size_t k = 0; k < n; k++) h = (h ^ buf[k]) * 0x100000001b3ull;
+    fclose(f);
+    return h;
+}
+
 /* ---- writing ---------------------------------------------------------------------------- */
 
 static int write_all(int fd, const char *buf, size_t n)
@@ -171,7 +184,7 @@ static int sync_dir(const char *dir)
     return rc;
 }
 
-int journal_open(campaign_journal *j, const char *dir, uint64_t id, long n_runs)
+int journal_open(campaign_journal *j, const char *dir, uint64_t id, long n_runs, int restart)
 {
     memset(j, 0, sizeof *j);
     j->fd = -1;
@@ -205,15 +218,16 @@ int journal_open(campaign_journal *j, const char *dir, uint64_t id, long n_runs)
         return -1;
     }
     int rc = 0;
+    if (restart) size = 0;   /* as if new: truncated below */
     if (size < (size_t)hn || memcmp(text, header, (size_t)hn)) {
         char *nl = memchr(text, '\n', size);
         if (nl && size > 0 && !strncmp(text, MAGIC " ", strlen(MAGIC) + 1)) {
             fprintf(stderr,
-                    "hoistdyn sweep: %s belongs to another campaign (other keys, values, samples, seed, scenario or "
-                    "version); use another --out, or delete the journal to start this one there\n",
+                    "hoistdyn sweep: %s belongs to another campaign (other keys, values, samples, seed or scenario, "
+                    "or another build of hoistdyn); use another --out, or --restart to start this one there\n",
                     j->path);
             rc = 2;
-        } else if (size > 0 && nl) {
+        } else if (size > 0 && nl) {   /* not ours: never truncate it */
             fprintf(stderr, "hoistdyn sweep: %s is not a campaign journal; use another --out\n", j->path);
             rc = 2;
         } else {   /* new, or a header torn while it was first written */

@@ -23,10 +23,16 @@ typedef struct {
 
 uint64_t journal_hash(const char *text);
 
+/* A hash of this program's executable (/proc/self/exe), part of the campaign's identity:
+ * rows computed by another build (the lead may change the numerics) are not mixed in. 0 when
+ * the file cannot be read. */
+uint64_t journal_build_id(void);
+
 /* Opens (creating DIR and the journal when new) and locks the journal of the campaign whose
  * identity hash is `id`, reading back its rows. -1 with a message when it cannot, 2 when the
- * journal belongs to another campaign or another process holds it (bad input), 0 on success. */
-int journal_open(campaign_journal *j, const char *dir, uint64_t id, long n_runs);
+ * journal belongs to another campaign or another process holds it (bad input), 0 on success.
+ * restart: discard the rows of any earlier campaign there and start anew. */
+int journal_open(campaign_journal *j, const char *dir, uint64_t id, long n_runs, int restart);
 
 /* Appends one row durably; 0, or -1 with a message (disk full: the campaign stops). */
 int journal_append(campaign_journal *j, const campaign_row *row);

@@ -6,6 +6,7 @@
  * started by mpirun in an MPI build, over the ranks (campaign_mpi.h). docs/campaigns.md. */
 #include <fcntl.h>
 #include <getopt.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -29,7 +30,7 @@ typedef struct {
     scenario_args sa;
     campaign_plan plan;
     const char *out, *param, *values, *samples, *seed;
-    int jobs, quiet;
+    int jobs, quiet, restart;
 } sweep_args;
 
 static void usage(FILE *f)
@@ -56,6 +57,8 @@ static void usage(FILE *f)
             "                         the seed and i, not on the workers\n"
             "  -s, --set KEY=VALUE    override one scenario value for every run\n"
             "  -o, --out DIR          output folder, also the journal's (default: out/sweep)\n"
+            "      --restart          discard the journal in DIR (another campaign's, or rows of an\n"
+            "                         earlier build) and make every run anew\n"
             "      --fields-points N  rope grid points per section for Q_total (output.points)\n"
             "  -j, --jobs N           worker processes (default: the online cores, at most one per\n"
             "                         run; 1 runs in this process). Under mpirun: one per rank\n"
@@ -90,13 +93,14 @@ static int parse_jobs(const char *text, int *jobs)
 
 static int parse_options(int argc, char **argv, sweep_args *a)
 {
-    enum { O_POINTS = 256 };
+    enum { O_POINTS = 256, O_RESTART };
     static const struct option opts[] = {
         {"vary", required_argument, NULL, 'V'},     {"param", required_argument, NULL, 'p'},
         {"values", required_argument, NULL, 'v'},   {"sample", required_argument, NULL, 'S'},
         {"samples", required_argument, NULL, 'n'},  {"seed", required_argument, NULL, 'r'},
         {"set", required_argument, NULL, 's'},      {"out", required_argument, NULL, 'o'},
         {"fields-points", required_argument, NULL, O_POINTS},
+        {"restart", no_argument, NULL, O_RESTART},
         {"jobs", required_argument, NULL, 'j'},     {"quiet", no_argument, NULL, 'q'},
         {"help", no_argument, NULL, 'h'},           {NULL, 0, NULL, 0}};
     int c;
@@ -114,6 +118,7 @@ static int parse_options(int argc, char **argv, sweep_args *a)
         case O_POINTS: bad = add_points(&a->sa, optarg); break;
         case 'j': bad = parse_jobs(optarg, &a->jobs); break;
         case 'q': a->quiet = 1; break;
+        case O_RESTART: a->restart = 1; break;
         case 'h': usage(stdout); return -1;
         default: usage(stderr); return EXIT_USAGE;
         }
@@ -229,7 +234,8 @@ static int run_campaign(const sweep_args *a, const hd_scenario *base, int mpi, i
     int rc = EXIT_OK;
     if (rank == 0) {
         char *id = plan_identity(&a->plan, base);
-        int jr = id ? journal_open(&j, a->out, journal_hash(id), a->plan.n_runs) : -1;
+        uint64_t h = id ? journal_hash(id) ^ journal_build_id() : 0;
+        int jr = id ? journal_open(&j, a->out, h, a->plan.n_runs, a->restart) : -1;
         free(id);
         rc = jr == 0 ? EXIT_OK : jr == 2 ? EXIT_USAGE : EXIT_FAILED;
         if (rc == EXIT_OK && !(pending = pending_runs(&j, &n))) rc = EXIT_FAILED;

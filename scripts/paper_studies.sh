@@ -63,9 +63,10 @@ run_analyze "$V/tensioned"
 run_analyze "$V/traditional" --set system.variant=traditional
 "$B" modes --along --out "$V/modes-tensioned" > "$V/modes-tensioned.txt"
 "$B" modes --along --set system.variant=traditional --out "$V/modes-traditional" > "$V/modes-traditional.txt"
-# one-row sweeps: the two variants summarised like every sweep row (same columns, same analysis)
-"$B" sweep --param pulley.c_p --values 0 --fields-points $POINTS --out "$V/row-tensioned" -q
-"$B" sweep --param pulley.c_p --values 0 --set system.variant=traditional --fields-points $POINTS \
+# one-row sweeps: the two variants summarised like every sweep row (same columns, same analysis).
+# Every sweep here starts anew (--restart): a journal left by an earlier build is not resumed.
+"$B" sweep --restart --param pulley.c_p --values 0 --fields-points $POINTS --out "$V/row-tensioned" -q
+"$B" sweep --restart --param pulley.c_p --values 0 --set system.variant=traditional --fields-points $POINTS \
     --out "$V/row-traditional" -q
 gp "dir='$V/modes-tensioned'" plot_modes.gp
 gp "dir='$V/modes-traditional'" plot_modes.gp
@@ -77,7 +78,7 @@ overlay "$V/C2_U_dyn.png" "descending conveyance C2: tensioned vs traditional" C
 # ---- 2. terminal tension (Figures 9 to 11) ----------------------------------------------
 step "terminal tension F_T = 7e4, 1e5, 1.5e5, 2e5 N"
 T=$OUT/terminal-tension
-"$B" sweep --param pulley.F_T --values 7e4,1e5,1.5e5,2e5 --fields-points $POINTS --out "$T" | tee "$T.txt"
+"$B" sweep --restart --param pulley.F_T --values 7e4,1e5,1.5e5,2e5 --fields-points $POINTS --out "$T" | tee "$T.txt"
 gp "dir='$T'; xlabel='terminal tension F_T [N]'" plot_sweep.gp
 # the total displacement (static + dynamic) of Figures 9 to 11 needs the runs themselves
 for ft in 7e4 1e5 1.5e5 2e5; do "$B" run --set pulley.F_T=$ft --no-fields --out "$T/ft-$ft" -q; done
@@ -102,13 +103,13 @@ overlay "$D/C1_Y.png" "lateral displacement of C1 by pulley damping (Fig. 19)" C
 # ---- 4. the damping sweep (Figure 20) ---------------------------------------------------
 step "damping sweep c_p = 0 to 8e5 N s/m by 1e4 (81 runs)"
 S=$OUT/damping-sweep
-"$B" sweep --param pulley.c_p --values 0:8e5:1e4 --fields-points $POINTS --out "$S" | tee "$S.txt"
+"$B" sweep --restart --param pulley.c_p --values 0:8e5:1e4 --fields-points $POINTS --out "$S" | tee "$S.txt"
 gp "dir='$S'; xlabel='pulley damping c_p [N s/m]'" plot_sweep.gp
 
 # ---- 5. running speed (Figures 21 to 25) ------------------------------------------------
 step "running speed V_max = 12, 13.66, 15 m/s"
 R=$OUT/running-speed
-"$B" sweep --param motion.v_max --values 12,13.66,15 --fields-points $POINTS --out "$R" | tee "$R.txt"
+"$B" sweep --restart --param motion.v_max --values 12,13.66,15 --fields-points $POINTS --out "$R" | tee "$R.txt"
 gp "dir='$R'; xlabel='running speed V_max [m/s]'" plot_sweep.gp
 "$B" modes --along --vmax 12,13.66,15 --out "$R/modes" > "$R/modes.txt"
 gp "dir='$R/modes'; vmax='12 13.66 15'" plot_modes.gp

@@ -113,6 +113,12 @@ if [ $rc -eq 2 ] && grep -q 'belongs to another campaign' err.txt && [ "$(journa
 else
     fail "another campaign in the same folder: exit $rc, '$(first_err)'"
 fi
+run sweep --vary pulley.c_p=0,1e5 "${SLOW[@]}" --out k -q --restart
+if [ $rc -eq 0 ] && [ "$(json_num k runs_made)" = 2 ] && [ "$(journal_rows k)" -eq 2 ]; then
+    ok "--restart: the old journal discarded, the 2 runs of the new campaign made"
+else
+    fail "--restart: exit $rc, runs_made '$(json_num k runs_made)'; stderr '$(first_err)'"
+fi
 
 if [ -n "$MPIRUN" ]; then
     "$MPIRUN" -np 2 "$B" sweep "${GRID[@]}" --out km -q >/dev/null 2>&1 &
