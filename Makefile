@@ -3,7 +3,8 @@
 #   make run    the paper's default scenario: out/default/{timeseries,fields}.csv, run.json,
 #               its analysis (spectra, wavelet scalograms, envelopes, dangerous sections) and plots
 #   make test   the test suite, then once more under AddressSanitizer + UBSan
-#   make bench  the speed and accuracy benchmark tables
+#   make bench  the speed and accuracy benchmark tables (make bench-campaign: design campaigns)
+# The main build has MPI campaigns (-DHD_WITH_MPI=ON); the sanitizer and no-engines builds do not.
 JOBS ?= 2
 BUILD ?= build
 ASAN_BUILD ?= build-asan
@@ -16,7 +17,7 @@ deps:
 	@bash scripts/install-deps.sh
 
 build: deps
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DHD_WERROR=ON
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DHD_WERROR=ON -DHD_WITH_MPI=ON
 	cmake --build $(BUILD) -j$(JOBS)
 
 run: build

@@ -12,6 +12,7 @@ packages=(
   libode-dev                         # ODE backend plugin (optional: skipped when absent)
   libbullet-dev                      # Bullet backend plugins (optional: skipped when absent)
   gnuplot-nox                        # plots of a run (optional at run time)
+  libopenmpi-dev openmpi-bin         # campaigns over MPI ranks (-DHD_WITH_MPI=ON, make build)
 )
 
 missing=()
