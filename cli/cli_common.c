@@ -20,7 +20,7 @@ int scenario_args_add_set(scenario_args *a, const char *assignment)
     return 0;
 }
 
-int scenario_args_load(const scenario_args *a, hd_scenario *sc)
+int scenario_args_load_unchecked(const scenario_args *a, hd_scenario *sc)
 {
     hd_error err = {0};
     hd_scenario_default(sc);
@@ -33,6 +33,14 @@ int scenario_args_load(const scenario_args *a, hd_scenario *sc)
             fprintf(stderr, "hoistdyn: %s\n", err.msg);
             return EXIT_USAGE;
         }
+    return EXIT_OK;
+}
+
+int scenario_args_load(const scenario_args *a, hd_scenario *sc)
+{
+    hd_error err = {0};
+    int rc = scenario_args_load_unchecked(a, sc);
+    if (rc != EXIT_OK) return rc;
     if (hd_scenario_validate(sc, &err) != HD_OK) {
         fprintf(stderr, "hoistdyn: %s%s%s\n", a->file ? a->file : "", a->file ? ": " : "", err.msg);
         return EXIT_USAGE;

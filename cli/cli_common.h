@@ -23,6 +23,9 @@ int scenario_args_add_set(scenario_args *a, const char *assignment);
 /* Defaults, then the file, then the --set overrides, then validation. Prints the error and
  * returns EXIT_USAGE on bad input, EXIT_OK otherwise. */
 int scenario_args_load(const scenario_args *a, hd_scenario *sc);
+/* The same without the final validation: sweep checks each run's scenario instead, since the
+ * keys it varies may be what makes the base valid. */
+int scenario_args_load_unchecked(const scenario_args *a, hd_scenario *sc);
 
 /* --backend and the coupling options, shared by run and compare. */
 typedef struct {

@@ -283,7 +283,7 @@ int cmd_sweep(int argc, char **argv)
     a.out = "out/sweep";
     int rc = parse_args(argc, argv, &a);
     hd_scenario base;
-    if (rc == EXIT_OK) rc = scenario_args_load(&a.sa, &base);
+    if (rc == EXIT_OK) rc = scenario_args_load_unchecked(&a.sa, &base);
     if (rc == EXIT_OK && plan_check_all(&a.plan, &base)) rc = EXIT_USAGE;
     if (rc == EXIT_OK) rc = run_campaign(&a, &base, mpi, rank, size);
     plan_free(&a.plan);

@@ -5,8 +5,8 @@
 #  2. kill -9 in the middle of that campaign (local: the coordinator; MPI: a worker rank), then
 #     the same command makes only the missing runs and the CSV equals the uninterrupted one,
 #     also when the journal ends in a torn row;
-#  3. a grid with one combination that fails numerically records that run's error and the
-#     time it reached, finishes the others, and exits 3;
+#  3. a grid with combinations that fail numerically records their errors and the time they
+#     reached, finishes the others, and exits 3;
 #  4. a 200-sample campaign with a fixed seed gives the same draws and rows with 1 and 2
 #     workers; its statistics equal a direct computation from the rows (test_campaign_stats).
 # Usage: test_campaign.sh HOISTDYN STATS_CHECKER [MPIRUN]   (MPIRUN empty: MPI parts skipped)
@@ -22,10 +22,10 @@ if [ -n "$MPIRUN" ]; then
     export OMPI_MCA_rmaps_base_oversubscribe=1                         # 2 ranks on any machine
 fi
 
-# About 0.1 s per run (a 33 m trip at 3 m/s, coarse output): long enough to kill a campaign
+# About 0.15 s per run (a 153 m trip at 5 m/s, coarse output): long enough to kill a campaign
 # in its middle, short enough for the suite.
-SLOW=(--set geometry.l1_final=820 --set motion.v_max=3 --set numerics.h=0.005 --set output.rate=50
-      --set output.field_rate=10 --fields-points 5)
+SLOW=(--set geometry.l1_final=700 --set motion.v_max=5 --set output.rate=50 --set output.field_rate=10
+      --fields-points 5)
 # About 0.01 s per run (a 7 m trip at 1.5 m/s, 4 + 2 modes): for the 200 samples.
 FAST=(--set geometry.l1_final=846 --set motion.v_max=1.5 --set numerics.h=0.02 --set output.rate=25
       --set output.field_rate=5 --set numerics.N_u=4 --set numerics.N_y=2 --fields-points 5)
@@ -123,11 +123,15 @@ fi
 if [ -n "$MPIRUN" ]; then
     "$MPIRUN" -np 2 "$B" sweep "${GRID[@]}" --out km -q >/dev/null 2>&1 &
     pid=$!
-    wait_rows km 3 $pid
     rank1=""
-    for p in $(pgrep -P $pid); do
-        tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null | grep -qx 'OMPI_COMM_WORLD_RANK=1' && rank1=$p
+    for ((i = 0; i < 600; i++)); do   # rank 1 of this job: a child of mpirun with that rank
+        for p in $(pgrep -P $pid); do
+            tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null | grep -qx 'OMPI_COMM_WORLD_RANK=1' && rank1=$p
+        done
+        [ -n "$rank1" ] && break
+        sleep 0.05
     done
+    wait_rows km 3 $pid
     before=$(journal_rows km)
     [ -n "$rank1" ] && kill -9 "$rank1"
     wait $pid
@@ -148,24 +152,26 @@ if [ -n "$MPIRUN" ]; then
     fi
 fi
 
-# ---- 3. one combination fails numerically ------------------------------------------------
+# ---- 3. failing combinations ------------------------------------------------------------
 
-# Two Newton iterations cannot meet the default tolerance of 1e-10 (they can 1e-6 and 1e-4):
-# run 1 fails in its first second (of 6.7), the other five finish.
-run sweep --vary numerics.newton_max_iter=2,12 --vary numerics.newton_tol=1e-10,1e-6,1e-4 "${FAST[@]}" --jobs 2 --out f
+# One Newton iteration per step can never meet the tolerance: the runs with
+# newton_max_iter = 1 fail in their first step, the four others finish.
+run sweep --vary numerics.newton_max_iter=12,1 --vary pulley.c_p=0,1e5,2e5 "${FAST[@]}" --jobs 2 --out f
 status=$(awk -F, 'NR > 1 { printf "%s ", $4 }' f/sweep.csv 2>/dev/null)
-row1=$(sed -n 2p f/sweep.csv 2>/dev/null)
+row4=$(sed -n 5p f/sweep.csv 2>/dev/null)
+t4=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "t_reached") c = i } NR == 5 { print $c }' f/sweep.csv 2>/dev/null)
 t1=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "t_reached") c = i } NR == 2 { print $c }' f/sweep.csv 2>/dev/null)
-q=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "Q_total") c = i } NR > 2 && $c > 0 { n++ } END { print n + 0 }' f/sweep.csv 2>/dev/null)
-if [ $rc -eq 3 ] && [ "$status" = "failed ok ok ok ok ok " ] && [[ $row1 == *'"step from t = '*'Newton did not converge'* ]] &&
-   awk -v t="$t1" 'BEGIN { exit !(t > 0 && t < 6) }' && [ "$q" -eq 5 ]; then
-    ok "a failing combination: exit 3, its row carries the error and t_reached = $t1 s, the 5 others have results"
+q=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "Q_total") c = i } NR > 1 && $c > 0 { n++ } END { print n + 0 }' f/sweep.csv 2>/dev/null)
+if [ $rc -eq 3 ] && [ "$status" = "ok ok ok failed failed failed " ] &&
+   [[ $row4 == 4,1,0,failed,*'"step from t = 0'*'Newton did not converge'* ]] && [ "$t4" = 0 ] &&
+   awk -v t="$t1" 'BEGIN { exit !(t > 6) }' && [ "$q" -eq 3 ]; then
+    ok "failing combinations: exit 3, their rows carry the error and t_reached = $t4 s, the others finish (t_reached = $t1 s) with results"
 else
-    fail "a failing combination: exit $rc, status '$status', t_reached '$t1', $q rows with Q_total; stderr '$(first_err)'"
+    fail "failing combinations: exit $rc, status '$status', t_reached '$t4' / '$t1', $q rows with Q_total; stderr '$(first_err)'"
 fi
-if grep -q '1 failed' out.txt && grep -q '"runs_failed":[[:space:]]*1' f/sweep.json &&
-   grep -q '1 of 6 runs failed' err.txt; then
-    ok "the summary, sweep.json and stderr count 1 failed run"
+if grep -q '3 failed' out.txt && grep -q '"runs_failed":[[:space:]]*3' f/sweep.json &&
+   grep -q '3 of 6 runs failed' err.txt && [ "$(grep -c '"error":' f/sweep.json)" -eq 3 ]; then
+    ok "the summary, sweep.json (runs_failed, failures) and stderr count 3 failed runs"
 else
     fail "failed runs not counted: $(head -n 1 out.txt)"
 fi

@@ -95,6 +95,15 @@ else
     fail "sweep.json does not say workers 1"
 fi
 
+# the base scenario need not be valid on its own: here only the swept speeds fit the 33 m trip
+run sweep --param motion.v_max --values 3,4 --set geometry.l1_final=820 --fields-points 5 --set output.rate=50 \
+    --set output.field_rate=10 --out speeds -q
+if [ $rc -eq 0 ] && [ "$(awk -F, 'NR > 1 { printf "%s ", $2 }' speeds/sweep.csv 2>/dev/null)" = "3 4 " ]; then
+    ok "a base scenario made valid by the swept key (v_max 13.66 m/s does not fit 33 m, 3 and 4 m/s do)"
+else
+    fail "base made valid by the swept key: exit $rc, '$(first_err)'"
+fi
+
 # ---- 4. bad input: exit 2 before anything runs, no output folder ------------------------
 
 # args... | what the message must contain (all of the |-separated words)
