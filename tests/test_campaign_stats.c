@@ -71,7 +71,7 @@ static int read_table(const char *path, table *t)
     if (!f) return -1;
     static char line[1 << 16];
     t->n_rows = 0;
-    t->cell = malloc((size_t)MAX_ROWS * MAX_COLS * sizeof *t->cell);
+    t->cell = calloc((size_t)MAX_ROWS * MAX_COLS, sizeof *t->cell);
     for (int r = -1; fgets(line, sizeof line, f) && r < MAX_ROWS; r++) {
         line[strcspn(line, "\n")] = 0;
         int c = 0;
@@ -94,6 +94,13 @@ static int read_table(const char *path, table *t)
     }
     fclose(f);
     return 0;
+}
+
+static void free_table(table *t)
+{
+    for (int r = 0; r < t->n_rows; r++)
+        for (int c = 0; c < MAX_COLS; c++) free(t->cell[(size_t)r * MAX_COLS + c]);
+    free(t->cell);
 }
 
 static int column(const table *t, const char *name)
@@ -263,7 +270,11 @@ static void campaign(const char *dir)
     cJSON *doc = cJSON_Parse(text);
     const cJSON *st = cJSON_GetObjectItemCaseSensitive(doc, "statistics"), *keys = cJSON_GetObjectItemCaseSensitive(doc, "keys");
     CHECK(st && keys && t.n_rows > 0, "%s: %d rows, statistics and keys in sweep.json", dir, t.n_rows);
-    if (!st || !keys) return;
+    if (!st || !keys) {
+        cJSON_Delete(doc);
+        free_table(&t);
+        return;
+    }
     int k = 0, kc[16];
     char names[16][64];
     const cJSON *key;
@@ -283,6 +294,7 @@ static void campaign(const char *dir)
     }
     CHECK(checked >= 10, "%d metrics checked", checked);
     cJSON_Delete(doc);
+    free_table(&t);
 }
 
 int main(int argc, char **argv)
