@@ -9,7 +9,7 @@ JOBS ?= 2
 BUILD ?= build
 ASAN_BUILD ?= build-asan
 
-.PHONY: all deps build run test test-asan test-no-engines bench studies clean
+.PHONY: all deps build run test test-asan test-no-engines bench bench-campaign studies clean
 
 all: build
 
@@ -50,6 +50,10 @@ bench: build
 	./$(BUILD)/benchmarks/bench_lumped
 	./$(BUILD)/benchmarks/bench_cwt
 	./$(BUILD)/benchmarks/bench_modes
+
+# design campaigns: the 81-run damping sweep on 1 and 2 workers and 2 MPI ranks, the cost per run
+bench-campaign: build
+	bash benchmarks/bench_campaign.sh $(BUILD)
 
 studies: build
 	bash scripts/paper_studies.sh
