@@ -13,7 +13,7 @@
 
 #define PLAN_MAX_AXES 16
 #define PLAN_MAX_VALUES 100000   /* values of one --vary key */
-#define PLAN_MAX_RUNS 1000000    /* runs of a campaign */
+#define PLAN_MAX_RUNS 100000     /* runs of a campaign (the root holds every row: about 1.2 kB each) */
 
 typedef enum { AXIS_GRID, AXIS_UNIFORM, AXIS_NORMAL, AXIS_LOGNORMAL } axis_kind;
 
