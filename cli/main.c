@@ -18,8 +18,8 @@ static void usage(FILE *f)
             "  backends the rigid-body backends available (native, native-cosim, plugins)\n"
             "  compare  one scenario on several backends against the native DAE, with orders\n"
             "  analyze  spectra, wavelet scalograms, envelopes, dangerous sections, Q and S of a run\n"
-            "  sweep    one scenario key over a list or range of values, every run analysed, one\n"
-            "           CSV row per value (the paper's damping sweep, benchmark campaigns)\n\n"
+            "  sweep    a design campaign: a grid of scenario keys or random samples, every run\n"
+            "           analysed, one CSV row per run, resumable, statistics, local workers or MPI\n\n"
             "  hoistdyn COMMAND --help   options of a command\n"
             "  hoistdyn --version        version\n");
 }
