@@ -133,7 +133,7 @@ static int run_parallel(const long *pending, long n, int jobs, pool_run_fn run, 
         }
     }
     close(fd[0]);
-    int rc = started == 0 ? 1 : reap(started) || bad ? -1 : 0;
+    int rc = started == 0 ? 1 : (reap(started) || bad) ? -1 : 0;
     munmap(sh, sizeof *sh);
     return rc;
 }
