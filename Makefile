@@ -5,12 +5,14 @@
 #   make test   the test suite, then once more under AddressSanitizer + UBSan
 #   make bench  the speed and accuracy benchmark tables, also as JSON in benchmarks/results/
 #               (LUMPED_FLAGS=--quick shortens the lumped-mass comparison to a smoke run)
+#   make bench  the speed and accuracy benchmark tables (make bench-campaign: design campaigns)
+# The main build has MPI campaigns (-DHD_WITH_MPI=ON); the sanitizer and no-engines builds do not.
 JOBS ?= 2
 LUMPED_FLAGS ?=
 BUILD ?= build
 ASAN_BUILD ?= build-asan
 
-.PHONY: all deps build run test test-asan test-no-engines bench studies clean
+.PHONY: all deps build run test test-asan test-no-engines bench bench-campaign studies clean
 
 all: build
 
@@ -18,7 +20,7 @@ deps:
 	@bash scripts/install-deps.sh
 
 build: deps
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DHD_WERROR=ON
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DHD_WERROR=ON -DHD_WITH_MPI=ON
 	cmake --build $(BUILD) -j$(JOBS)
 
 run: build
@@ -51,6 +53,10 @@ bench: build
 	./$(BUILD)/benchmarks/bench_lumped $(LUMPED_FLAGS)
 	./$(BUILD)/benchmarks/bench_cwt
 	./$(BUILD)/benchmarks/bench_modes
+
+# design campaigns: the 81-run damping sweep on 1 and 2 workers and 2 MPI ranks, the cost per run
+bench-campaign: build
+	bash benchmarks/bench_campaign.sh $(BUILD)
 
 studies: build
 	bash scripts/paper_studies.sh
