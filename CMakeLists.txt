@@ -41,6 +41,7 @@ add_subdirectory(core)
 add_subdirectory(backends)
 add_subdirectory(ode_plugin)
 add_subdirectory(bullet_plugin)
+add_subdirectory(mujoco_plugin)
 add_subdirectory(analysis)
 add_subdirectory(cli)
 

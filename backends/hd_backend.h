@@ -9,8 +9,14 @@
  *
  * An engine plugin is a shared module exporting one symbol, HD_BACKEND_ENTRY, that returns
  * its function table. The table carries the interface version it was built against and the
- * backend's own name; the loader refuses a different version. Like SQLite's sqlite3_vfs,
- * new members are only ever appended, with a new version number.
+ * backend's own name. Like SQLite's sqlite3_vfs, new members are only ever appended, with a
+ * new version number, and the loader takes every version from 1 on (backends/hd_registry.c):
+ *  - version 1 tables end at set_state (no struct_size);
+ *  - from version 2 on, struct_size = sizeof the table the plugin was built with, so that a
+ *    newer plugin (more members appended) loads here and only the members this program
+ *    knows are used, and an older one loads with the members it lacks treated as absent.
+ * The loader copies the table into a full hd_backend_api with absent members NULL; a table
+ * whose required members (create ... set_state) are missing is refused.
  *
  * Contract for every backend (tests/test_backend_conformance.c checks it):
  *  - gravity is off; only the loads given act;
@@ -23,7 +29,7 @@
 
 #include <stddef.h>
 
-#define HD_BACKEND_VERSION 1
+#define HD_BACKEND_VERSION 2
 #define HD_BACKEND_ENTRY "hd_backend_entry"
 
 /* Planar degrees of freedom: lateral x, vertical z (up), rotation about the axis normal to
@@ -42,6 +48,25 @@ typedef struct {
     double vx, vz, vrot;   /* velocity [m/s, m/s, rad/s] */
 } hd_body_state;
 
+/* An engine option (version 2), given as --backend NAME:key=value,key=value. The registry
+ * checks every value against its declaration before any engine is made, and hands
+ * create_with() one setting per declared option, in declaration order (the default where
+ * none was given). */
+typedef enum { HD_OPT_CHOICE = 0, HD_OPT_INT = 1, HD_OPT_REAL = 2 } hd_option_type;
+
+typedef struct {
+    const char *name;          /* key, e.g. "integrator" */
+    int type;                  /* hd_option_type */
+    const char *default_value; /* as text, e.g. "euler" or "20" */
+    const char *choices;       /* HD_OPT_CHOICE: allowed values separated by '|'; else NULL */
+    double min, max;           /* HD_OPT_INT / HD_OPT_REAL: allowed range, inclusive */
+    const char *help;          /* one line */
+} hd_backend_option;
+
+typedef struct {
+    const char *name, *value;  /* checked against the declaration */
+} hd_backend_setting;
+
 typedef struct hd_backend_api {
     int version;                           /* HD_BACKEND_VERSION the plugin was built with */
     const char *name;                      /* backend name, as given to --backend */
@@ -52,7 +77,8 @@ typedef struct hd_backend_api {
     void *(*create)(const hd_body_desc *bodies, int n_bodies, char *err, int errlen);
     void (*destroy)(void *engine);
     /* Mass (and inertia) of body i from now on (the traditional variant's conveyances carry
-     * a growing length of compensating rope). 0 on success. */
+     * a growing length of compensating rope). 0 on success. Optional: NULL if the engine
+     * cannot change masses (the traditional variant then refuses it). */
     int (*set_mass)(void *engine, int i, double mass, double inertia);
     /* One step of h seconds; loads[3 i + 0..2] = force x, force z, torque of body i.
      * 0 on success; on failure the state is unchanged and err says why. */
@@ -63,7 +89,25 @@ typedef struct hd_backend_api {
     void (*restore_state)(void *engine, const void *buf);
     /* Puts the bodies at the given displacements and velocities (initial conditions). */
     void (*set_state)(void *engine, const hd_body_state *states);
+
+    /* ---- version 2 ---- */
+    size_t struct_size;                    /* sizeof(hd_backend_api) the plugin was built with */
+    const hd_backend_option *options;      /* the engine's options (NULL: none) */
+    int n_options;
+    /* create() with the options' values: settings[i] belongs to options[i], every value
+     * checked against its declaration; n_settings = 0 (settings NULL) means every default.
+     * Optional: a backend without options may leave it NULL (create() is used). */
+    void *(*create_with)(const hd_body_desc *bodies, int n_bodies, const hd_backend_setting *settings,
+                         int n_settings, char *err, int errlen);
 } hd_backend_api;
+
+/* Whether a table (possibly of an older version) has member m. */
+#define HD_BACKEND_HAS(api, m)                                                                         \
+    ((api)->version >= 2 && (api)->struct_size >= offsetof(hd_backend_api, m) + sizeof((api)->m) && (api)->m)
+
+/* The table size of each version, for the loader. */
+#define HD_BACKEND_V1_SIZE offsetof(hd_backend_api, struct_size)
+#define HD_BACKEND_V2_SIZE sizeof(hd_backend_api)
 
 typedef const hd_backend_api *(*hd_backend_entry_fn)(void);
 

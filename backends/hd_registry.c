@@ -17,96 +17,150 @@
 
 static const char prefix[] = "hd_backend_", suffix[] = ".so";
 
-/* out = a b c d, cut to len (paths longer than PATH_MAX are not found anyway) */
-static void concat(char *out, size_t len, const char *a, const char *b, const char *c, const char *d)
+/* The search folders in order, as one malloc'ed array of strings (NULL-terminated) in one
+ * block: every HOISTDYN_PLUGIN_PATH entry, then the build and install folders. NULL when
+ * out of memory. */
+static char **search_dirs(void)
 {
-    const char *parts[4] = {a, b, c, d};
-    size_t n = 0;
-    for (int i = 0; i < 4; i++)
-        for (const char *p = parts[i]; p && *p && n + 1 < len; p++) out[n++] = *p;
-    out[n] = 0;
-}
-
-/* The search folders in order; returns their count. */
-static int search_dirs(char dirs[][1024], int max)
-{
-    int n = 0;
     const char *env = getenv("HOISTDYN_PLUGIN_PATH");
-    if (env) {
-        char buf[4096];
-        snprintf(buf, sizeof buf, "%s", env);
-        for (char *save = NULL, *tok = strtok_r(buf, ":", &save); tok && n < max; tok = strtok_r(NULL, ":", &save))
-            snprintf(dirs[n++], 1024, "%s", tok);
-    }
-    if (n < max && HD_BUILD_PLUGIN_DIR[0]) snprintf(dirs[n++], 1024, "%s", HD_BUILD_PLUGIN_DIR);
-    if (n < max && HD_INSTALL_PLUGIN_DIR[0]) snprintf(dirs[n++], 1024, "%s", HD_INSTALL_PLUGIN_DIR);
-    return n;
+    size_t elen = env ? strlen(env) : 0, n = 3;
+    for (size_t i = 0; i < elen; i++) n += env[i] == ':';
+    size_t bytes = (n + 1) * sizeof(char *) + elen + 1 + sizeof HD_BUILD_PLUGIN_DIR + sizeof HD_INSTALL_PLUGIN_DIR;
+    char **dirs = malloc(bytes);
+    if (!dirs) return NULL;
+    char *text = (char *)(dirs + n + 1);
+    size_t k = 0;
+    memcpy(text, env ? env : "", elen + 1);
+    for (char *save = NULL, *tok = strtok_r(text, ":", &save); tok; tok = strtok_r(NULL, ":", &save))
+        dirs[k++] = tok;
+    char *b = text + elen + 1, *i = b + sizeof HD_BUILD_PLUGIN_DIR;
+    memcpy(b, HD_BUILD_PLUGIN_DIR, sizeof HD_BUILD_PLUGIN_DIR);
+    memcpy(i, HD_INSTALL_PLUGIN_DIR, sizeof HD_INSTALL_PLUGIN_DIR);
+    if (b[0]) dirs[k++] = b;
+    if (i[0]) dirs[k++] = i;
+    dirs[k] = NULL;
+    return dirs;
 }
 
-/* dlopen + entry + checks of one module file; problem says why it failed. */
-static const hd_backend_api *open_module(const char *path, const char *expect_name, void **handle,
-                                         char *problem, int plen)
+int hd_backend_adopt(const hd_backend_api *api, const char *path, const char *expect_name, hd_backend_api *out,
+                     char *problem, int plen)
 {
-    *handle = dlopen(path, RTLD_NOW | RTLD_LOCAL);
-    if (!*handle) {
-        snprintf(problem, (size_t)plen, "cannot load %s: %s", path, dlerror());
-        return NULL;
+    memset(out, 0, sizeof *out);
+    if (api->version < 1) {
+        snprintf(problem, (size_t)plen, "%s declares backend interface version %d (valid: 1 and later)", path,
+                 api->version);
+        return -1;
     }
-    hd_backend_entry_fn entry;
-    *(void **)&entry = dlsym(*handle, HD_BACKEND_ENTRY);
-    const hd_backend_api *api = entry ? entry() : NULL;
-    if (!entry || !api) {
-        snprintf(problem, (size_t)plen, "%s has no %s entry", path, HD_BACKEND_ENTRY);
-    } else if (api->version != HD_BACKEND_VERSION) {
-        snprintf(problem, (size_t)plen, "%s was built for backend interface version %d, this program has %d", path,
-                 api->version, HD_BACKEND_VERSION);
-    } else if (!api->name || (expect_name && strcmp(api->name, expect_name) != 0)) {
-        snprintf(problem, (size_t)plen, "%s calls itself \"%s\", not \"%s\"", path, api->name ? api->name : "",
+    /* version 1 tables have no size: exactly the version 1 members; later ones say theirs */
+    size_t have = api->version == 1 ? HD_BACKEND_V1_SIZE : api->struct_size;
+    if (api->version >= 2 && have < HD_BACKEND_V1_SIZE + sizeof(size_t)) {
+        snprintf(problem, (size_t)plen,
+                 "%s declares backend interface version %d but a table of %zu bytes (at least %zu expected; this "
+                 "program has version %d)",
+                 path, api->version, have, HD_BACKEND_V1_SIZE + sizeof(size_t), HD_BACKEND_VERSION);
+        return -1;
+    }
+    memcpy(out, api, have < sizeof *out ? have : sizeof *out);
+    if (api->version == 1) out->struct_size = HD_BACKEND_V1_SIZE;
+    if (!out->name || (expect_name && strcmp(out->name, expect_name) != 0)) {
+        snprintf(problem, (size_t)plen, "%s calls itself \"%s\", not \"%s\"", path, out->name ? out->name : "",
                  expect_name ? expect_name : "");
-    } else if (!api->create || !api->destroy || !api->step || !api->get_state || !api->state_size ||
-               !api->save_state || !api->restore_state || !api->engine_version || !api->precision ||
-               !api->set_state) {
-        snprintf(problem, (size_t)plen, "%s lacks required functions", path);
-    } else {
-        return api;
+        return -1;
     }
-    dlclose(*handle);
-    *handle = NULL;
-    return NULL;
+    const char *missing = !out->create           ? "create"
+                          : !out->destroy        ? "destroy"
+                          : !out->step           ? "step"
+                          : !out->get_state      ? "get_state"
+                          : !out->state_size     ? "state_size"
+                          : !out->save_state     ? "save_state"
+                          : !out->restore_state  ? "restore_state"
+                          : !out->engine_version ? "engine_version"
+                          : !out->precision      ? "precision"
+                          : !out->set_state      ? "set_state"
+                                                 : NULL;
+    if (missing) {
+        snprintf(problem, (size_t)plen, "%s (interface version %d) lacks the required function %s", path,
+                 api->version, missing);
+        return -1;
+    }
+    if (out->n_options < 0 || out->n_options > HD_MAX_OPTIONS || (out->n_options > 0 && !out->options)) {
+        snprintf(problem, (size_t)plen, "%s declares %d options (0 to %d with a table)", path, out->n_options,
+                 HD_MAX_OPTIONS);
+        return -1;
+    }
+    return 0;
 }
 
 static int is_module(const char *file, char *name, int len)
 {
     size_t n = strlen(file), lp = sizeof prefix - 1, ls = sizeof suffix - 1;
-    if (n <= lp + ls || strncmp(file, prefix, lp) != 0 || strcmp(file + n - ls, suffix) != 0) return 0;
+    if (n <= lp + ls || n - lp - ls >= (size_t)len || strncmp(file, prefix, lp) != 0 ||
+        strcmp(file + n - ls, suffix) != 0)
+        return 0;
     snprintf(name, (size_t)len, "%.*s", (int)(n - lp - ls), file + lp);
+    return 1;
+}
+
+/* info of a table this process trusts (the built-in ones) */
+static void describe(const hd_backend_api *api, const char *path, hd_backend_info *info)
+{
+    memset(info, 0, sizeof *info);
+    snprintf(info->name, sizeof info->name, "%s", api->name);
+    snprintf(info->path, sizeof info->path, "%s", path);
+    info->loads = 1, info->version = api->version, info->precision = api->precision();
+    snprintf(info->engine_version, sizeof info->engine_version, "%s", api->engine_version());
+}
+
+typedef struct {
+    char (*names)[64];
+    int n, cap;
+} seen_set;
+
+static int seen_add(seen_set *s, const char *name)
+{
+    for (int k = 0; k < s->n; k++)
+        if (!strcmp(s->names[k], name)) return 0;
+    if (s->n == s->cap) {
+        int cap = s->cap ? 2 * s->cap : 16;
+        void *p = realloc(s->names, (size_t)cap * sizeof *s->names);
+        if (!p) return 0;
+        s->names = p, s->cap = cap;
+    }
+    snprintf(s->names[s->n++], 64, "%s", name);
     return 1;
 }
 
 void hd_backend_list(hd_backend_visit_fn fn, void *ctx)
 {
-    fn(ctx, "native", NULL, "built in (monolithic DAE)", NULL);
-    fn(ctx, "native-cosim", hd_backend_native_cosim(), "built in", NULL);
-    char dirs[8][1024], seen[32][64];
-    int nd = search_dirs(dirs, 8), ns = 0;
-    for (int d = 0; d < nd; d++) {
+    hd_backend_info *info = malloc(sizeof *info);
+    if (!info) return;
+    memset(info, 0, sizeof *info);
+    snprintf(info->name, sizeof info->name, "native");
+    snprintf(info->path, sizeof info->path, "built in (monolithic DAE)");
+    snprintf(info->engine_version, sizeof info->engine_version, "hoistdyn generalized-alpha, bodies in the DAE");
+    info->loads = info->native = 1, info->precision = 64;
+    fn(ctx, info);
+    describe(hd_backend_native_cosim(), "built in", info);
+    fn(ctx, info);
+    char **dirs = search_dirs();
+    seen_set seen = {0};
+    for (int d = 0; dirs && dirs[d]; d++) {
         DIR *dir = opendir(dirs[d]);
         if (!dir) continue;
         for (struct dirent *e; (e = readdir(dir));) {
-            char name[64], path[2200], problem[1400];
+            char name[64], path[1024];
             if (!is_module(e->d_name, name, sizeof name)) continue;
-            int dup = 0;
-            for (int k = 0; k < ns; k++) dup |= !strcmp(seen[k], name);
-            if (dup || ns >= 32) continue; /* an earlier folder wins */
-            snprintf(seen[ns++], 64, "%s", name);
-            concat(path, sizeof path, dirs[d], "/", e->d_name, NULL);
-            void *handle;
-            const hd_backend_api *api = open_module(path, name, &handle, problem, sizeof problem);
-            fn(ctx, name, api, path, api ? NULL : problem);
-            if (handle) dlclose(handle);
+            if (!strcmp(name, "native") || !strcmp(name, "native-cosim") || !seen_add(&seen, name))
+                continue; /* an earlier folder wins */
+            if (snprintf(path, sizeof path, "%s/%s", dirs[d], e->d_name) >= (int)sizeof path) continue;
+            hd_backend_probe(path, name, 1, info);
+            fn(ctx, info);
         }
         closedir(dir);
     }
+    free(seen.names);
+    free(dirs);
+    free(info);
 }
 
 typedef struct {
@@ -114,13 +168,12 @@ typedef struct {
     int len;
 } avail_ctx;
 
-static void add_available(void *p, const char *name, const hd_backend_api *api, const char *path, const char *problem)
+static void add_available(void *p, const hd_backend_info *info)
 {
     avail_ctx *a = p;
-    (void)path;
-    if (problem || (!api && strcmp(name, "native"))) return;
+    if (!info->loads) return;
     size_t used = strlen(a->buf);
-    snprintf(a->buf + used, (size_t)a->len - used, "%s%s", used ? ", " : "", name);
+    snprintf(a->buf + used, (size_t)a->len - used, "%s%s", used ? ", " : "", info->name);
 }
 
 void hd_backend_available(char *buf, int len)
@@ -130,45 +183,85 @@ void hd_backend_available(char *buf, int len)
     hd_backend_list(add_available, &a);
 }
 
-hd_status hd_backend_load(const char *name, hd_backend_ref *ref, hd_error *err)
+/* dlopen the module in this process (after a probe in a child said that its entry works) */
+static int open_module(hd_backend_ref *ref, const char *path, char *problem, int plen)
 {
-    memset(ref, 0, sizeof *ref);
-    if (!strcmp(name, "native")) {
-        snprintf(ref->path, sizeof ref->path, "built in (monolithic DAE)");
-        return HD_OK;
+    ref->handle = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    if (!ref->handle) {
+        snprintf(problem, (size_t)plen, "cannot load %s: %s", path, dlerror());
+        return -1;
     }
-    if (!strcmp(name, "native-cosim")) {
-        ref->api = hd_backend_native_cosim();
-        snprintf(ref->path, sizeof ref->path, "built in");
-        return HD_OK;
+    hd_backend_entry_fn entry;
+    *(void **)&entry = dlsym(ref->handle, HD_BACKEND_ENTRY);
+    const hd_backend_api *api = entry ? entry() : NULL;
+    if (!api) snprintf(problem, (size_t)plen, "%s has no %s entry", path, HD_BACKEND_ENTRY);
+    if (!api || hd_backend_adopt(api, path, ref->name, &ref->table, problem, plen) != 0) {
+        dlclose(ref->handle);
+        ref->handle = NULL;
+        return -1;
     }
-    char dirs[8][1024], problem[1400] = "", tried[2048] = "";
-    int nd = search_dirs(dirs, 8);
-    for (int d = 0; d < nd; d++) {
-        char path[2200];
-        char file[256];
-        concat(file, sizeof file, prefix, name, suffix, NULL);
-        concat(path, sizeof path, dirs[d], "/", file, NULL);
+    ref->api = &ref->table;
+    return 0;
+}
+
+static hd_status find_plugin(hd_backend_ref *ref, hd_error *err)
+{
+    char **dirs = search_dirs();
+    if (!dirs) return hd_error_set(err, HD_ESYSTEM, "out of memory");
+    char problem[1400] = "", tried[2048] = "";
+    hd_backend_info *info = malloc(sizeof *info);
+    for (int d = 0; info && dirs[d]; d++) {
+        char path[1024];
+        if (snprintf(path, sizeof path, "%s/%s%s%s", dirs[d], prefix, ref->name, suffix) >= (int)sizeof path)
+            continue; /* longer than a path can be opened */
         size_t used = strlen(tried);
-        concat(tried + used, sizeof tried - used, used ? ", " : "", dirs[d], NULL, NULL);
+        snprintf(tried + used, sizeof tried - used, "%s%s", used ? ", " : "", dirs[d]);
         FILE *f = fopen(path, "r");
         if (!f) continue;
         fclose(f);
-        ref->api = open_module(path, name, &ref->handle, problem, sizeof problem);
-        if (ref->api) {
-            concat(ref->path, sizeof ref->path, path, NULL, NULL, NULL);
-            return HD_OK;
-        }
+        if (hd_backend_probe(path, ref->name, 0, info) != 0) snprintf(problem, sizeof problem, "%s", info->problem);
+        else if (open_module(ref, path, problem, sizeof problem) == 0) snprintf(ref->path, sizeof ref->path, "%s", path);
         break;
     }
+    free(info);
+    free(dirs);
+    if (ref->api) return HD_OK;
     char avail[512];
     hd_backend_available(avail, sizeof avail);
     if (problem[0])
-        return hd_error_set(err, HD_EINPUT, "backend \"%s\" failed to load: %s. Available backends: %s", name, problem,
-                            avail);
+        return hd_error_set(err, HD_EINPUT, "backend \"%s\" failed to load: %s. Available backends: %s", ref->name,
+                            problem, avail);
     return hd_error_set(err, HD_EINPUT,
-                        "unable to find backend \"%s\" (looked for %s%s%s in %s). Available backends: %s", name,
-                        prefix, name, suffix, tried[0] ? tried : "no plugin folder", avail);
+                        "unable to find backend \"%s\" (looked for %s%s%s in %s). Available backends: %s", ref->name,
+                        prefix, ref->name, suffix, tried[0] ? tried : "no plugin folder", avail);
+}
+
+hd_status hd_backend_load(const char *spec, hd_backend_ref *ref, hd_error *err)
+{
+    memset(ref, 0, sizeof *ref);
+    const char *colon = strchr(spec, ':');
+    size_t nlen = colon ? (size_t)(colon - spec) : strlen(spec);
+    if (nlen == 0 || nlen >= sizeof ref->name)
+        return hd_error_set(err, HD_EINPUT, "backend: expected NAME or NAME:key=value,... (a name of 1 to %d characters), "
+                                            "got \"%.80s\"",
+                            (int)sizeof ref->name - 1, spec);
+    memcpy(ref->name, spec, nlen);
+    hd_status st = HD_OK;
+    if (!strcmp(ref->name, "native")) {
+        snprintf(ref->path, sizeof ref->path, "built in (monolithic DAE)");
+        if (colon)
+            return hd_error_set(err, HD_EINPUT, "backend native: takes no options, got \"%.80s\"", colon + 1);
+        return HD_OK;
+    }
+    if (!strcmp(ref->name, "native-cosim")) {
+        hd_backend_adopt(hd_backend_native_cosim(), "built in", NULL, &ref->table, err->msg, (int)sizeof err->msg);
+        ref->api = &ref->table;
+        snprintf(ref->path, sizeof ref->path, "built in");
+    } else if ((st = find_plugin(ref, err)) != HD_OK) {
+        return st;
+    }
+    if ((st = hd_backend_parse_options(ref, colon ? colon + 1 : NULL, err)) != HD_OK) hd_backend_unload(ref);
+    return st;
 }
 
 void hd_backend_unload(hd_backend_ref *ref)

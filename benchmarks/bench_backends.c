@@ -22,13 +22,12 @@ static int cmp(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-static void collect(void *ctx, const char *name, const hd_backend_api *api, const char *path, const char *problem)
+static void collect(void *ctx, const hd_backend_info *in)
 {
     char (*names)[64] = ctx;
-    (void)api, (void)path;
-    for (int i = 0; !problem && i < MAX_B; i++)
+    for (int i = 0; in->loads && i < MAX_B; i++)
         if (!names[i][0]) {
-            snprintf(names[i], 64, "%s", name);
+            snprintf(names[i], 64, "%s", in->name);
             return;
         }
 }
@@ -84,7 +83,7 @@ int main(int argc, char **argv)
             if (hd_backend_load(names[b], &br, &err) != HD_OK) return 1;
             hd_status st;
             if (br.api) {
-                hd_cosim_params cp = {1e-9, 30};
+                hd_cosim_params cp = {.tol = 1e-9, .max_iter = 30};
                 st = hd_run_trip_cosim(&sc, br.api, &cp, 0, 0, NULL, NULL, &res, &err);
             } else {
                 hd_hoist *h = malloc(sizeof *h);

@@ -30,6 +30,7 @@
  *    on that noise within the first 0.2 s of the trip (docs/bullet.md).
  *
  * Every extern "C" entry catches all exceptions (the C core must never see one). */
+#include <BulletDynamics/ConstraintSolver/btNNCGConstraintSolver.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <cmath>
@@ -69,7 +70,7 @@ struct engine {
     btDefaultCollisionConfiguration *config = nullptr;
     btCollisionDispatcher *dispatcher = nullptr;
     btDbvtBroadphase *broadphase = nullptr;
-    btSequentialImpulseConstraintSolver *solver = nullptr;
+    btConstraintSolver *solver = nullptr;
     btDiscreteDynamicsWorld *world = nullptr;
     btEmptyShape *shape = nullptr;
     int n = 0;
@@ -181,8 +182,19 @@ void restore(engine *e, const void *buf)
     }
 }
 
-void *create_impl(const hd_body_desc *d, int n, char *err, int errlen)
+/* Bullet's constraint solvers: the bodies have no constraints (the masks are axis factors)
+ * and no contacts, so the solver only adds the external impulses; the option is there to
+ * show that (docs/bullet.md: identical to every bit). */
+const hd_backend_option options[] = {
+    {"solver", HD_OPT_CHOICE, "si", "si|nncg", 0, 0,
+     "constraint solver: sequential impulse (btSequentialImpulseConstraintSolver) or nonlinear conjugate gradient (btNNCGConstraintSolver)"},
+};
+
+void *create_impl(const hd_body_desc *d, int n, const hd_backend_setting *set, int n_set, char *err, int errlen)
 {
+    bool nncg = false;
+    for (int k = 0; k < n_set; k++)
+        if (!std::strcmp(set[k].name, "solver")) nncg = !std::strcmp(set[k].value, "nncg");
     if (n < 1 || n > MAX_BODIES) {
         std::snprintf(err, (size_t)errlen, "the Bullet backend takes 1 to %d bodies, got %d", MAX_BODIES, n);
         return nullptr;
@@ -198,7 +210,8 @@ void *create_impl(const hd_body_desc *d, int n, char *err, int errlen)
         e->config = new btDefaultCollisionConfiguration();
         e->dispatcher = new btCollisionDispatcher(e->config);
         e->broadphase = new btDbvtBroadphase();
-        e->solver = new btSequentialImpulseConstraintSolver();
+        if (nncg) e->solver = new btNNCGConstraintSolver();
+        else e->solver = new btSequentialImpulseConstraintSolver();
         e->world = new btDiscreteDynamicsWorld(e->dispatcher, e->broadphase, e->solver, e->config);
         e->world->setGravity(btVector3(0, 0, 0));
         e->shape = new btEmptyShape();
@@ -301,10 +314,11 @@ const char *version(void) noexcept
 
 int precision(void) noexcept { return (int)(8 * sizeof(btScalar)); }
 
-void *create(const hd_body_desc *d, int n, char *err, int errlen) noexcept
+void *create_with(const hd_body_desc *d, int n, const hd_backend_setting *set, int n_set, char *err,
+                  int errlen) noexcept
 {
     try {
-        return create_impl(d, n, err, errlen);
+        return create_impl(d, n, set, n_set, err, errlen);
     } catch (const std::bad_alloc &) {
         put_err(err, errlen, "out of memory creating the Bullet world");
     } catch (const std::exception &x) {
@@ -313,6 +327,11 @@ void *create(const hd_body_desc *d, int n, char *err, int errlen) noexcept
         put_err(err, errlen, "Bullet: unknown exception in create");
     }
     return nullptr;
+}
+
+void *create(const hd_body_desc *d, int n, char *err, int errlen) noexcept
+{
+    return create_with(d, n, nullptr, 0, err, errlen);
 }
 
 void destroy(void *p) noexcept
@@ -413,6 +432,7 @@ void set_state(void *p, const hd_body_state *in) noexcept
 const hd_backend_api api = {
     HD_BACKEND_VERSION, HD_BULLET_NAME, version, precision, create, destroy, set_mass,
     step, get_state, state_size, save_state, restore_state, set_state,
+    sizeof(hd_backend_api), options, 1, create_with,
 };
 
 } // namespace

@@ -45,6 +45,7 @@ void backend_args_default(backend_args *b)
     b->backend = "native";
     b->coupling_tol = 1e-9;
     b->coupling_iter = 30;
+    b->isolate = 0;
 }
 
 int backend_args_option(backend_args *b, int opt, const char *arg)
@@ -53,6 +54,7 @@ int backend_args_option(backend_args *b, int opt, const char *arg)
     switch (opt) {
     case 'b': b->backend = arg; return 1;
     case 'G': b->coupling_tol = 0; return 1;
+    case 'Z': b->isolate = 1; return 1;
     case 'T':
         b->coupling_tol = strtod(arg, &end);
         if (end == arg || *end || !(b->coupling_tol > 0 && b->coupling_tol < 1e-2)) {

@@ -29,19 +29,24 @@ typedef struct {
     const char *backend;      /* "native" unless given */
     double coupling_tol;      /* [m]; 0 = staggered */
     int coupling_iter;
+    int isolate;              /* --isolate: the engine in a child process */
 } backend_args;
 
 void backend_args_default(backend_args *b);
 /* Handles the option letters 'b' (--backend), 'T' (--coupling-tol), 'I' (--coupling-iter),
- * 'G' (--staggered). Returns 1 when handled, 0 when not one of them, -1 on a bad value. */
+ * 'G' (--staggered), 'Z' (--isolate). Returns 1 when handled, 0 when not one of them, -1 on a bad value. */
 int backend_args_option(backend_args *b, int opt, const char *arg);
 #define BACKEND_OPTIONS                                                      \
     {"backend", required_argument, NULL, 'b'},                               \
         {"coupling-tol", required_argument, NULL, 'T'},                      \
-        {"coupling-iter", required_argument, NULL, 'I'}, {"staggered", no_argument, NULL, 'G'}
+        {"coupling-iter", required_argument, NULL, 'I'}, {"staggered", no_argument, NULL, 'G'}, \
+        {"isolate", no_argument, NULL, 'Z'}
 #define BACKEND_USAGE                                                                          \
-    "  -b, --backend NAME     rigid bodies in: native (monolithic DAE, default), native-cosim,\n" \
-    "                         or a plugin such as ode (see hoistdyn backends)\n"                  \
+    "  -b, --backend NAME[:key=value,...]\n"                                                     \
+    "                         rigid bodies in: native (monolithic DAE, default), native-cosim,\n" \
+    "                         or a plugin such as ode, with the engine's options\n"             \
+    "                         (see hoistdyn backends --verbose), e.g. mujoco:integrator=rk4\n"  \
+    "      --isolate          run the engine in a child process (a crashing plugin fails the run)\n" \
     "      --coupling-tol X   co-simulation interface tolerance in m (default 1e-9)\n"           \
     "      --coupling-iter N  co-simulation iterations per step at most (default 30)\n"          \
     "      --staggered        co-simulate without iterating (one pass per step)\n"

@@ -1,4 +1,7 @@
-/* hoistdyn backends: every rigid-body backend found, with its engine and where it came from. */
+/* hoistdyn backends: every rigid-body backend found, with its engine, where it came from
+ * and (--verbose) its options. Plugins are probed in child processes (hd_registry.h): one
+ * that crashes is listed with the signal, and the others still are. */
+#include <getopt.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -6,35 +9,71 @@
 #include "commands.h"
 #include "hd_registry.h"
 
-static void show(void *ctx, const char *name, const hd_backend_api *api, const char *path, const char *problem)
+typedef struct {
+    int verbose, bad;
+} list_ctx;
+
+static void show_options(const hd_backend_info *in)
 {
-    int *bad = ctx;
-    if (problem) {
-        printf("%-14s %-40s %-9s %s\n", name, "(does not load)", "-", path);
-        printf("%-14s   %s\n", "", problem);
-        (*bad)++;
-    } else if (!api) {
-        printf("%-14s %-40s %-9s %s\n", name, "hoistdyn generalized-alpha, bodies in the DAE", "double", path);
-    } else {
-        int bits = api->precision();
-        printf("%-14s %-40s %-9s %s\n", name, api->engine_version(), bits == 64 ? "double" : bits == 32 ? "single" : "?",
-               path);
+    if (in->n_options == 0) {
+        printf("%-14s   options: none\n", "");
+        return;
+    }
+    for (int k = 0; k < in->n_options; k++) {
+        const hd_option_info *o = &in->opt[k];
+        char allowed[300];
+        if (o->type == HD_OPT_CHOICE) snprintf(allowed, sizeof allowed, "%s", o->choices);
+        else snprintf(allowed, sizeof allowed, "%s %.10g..%.10g", o->type == HD_OPT_INT ? "integer" : "real", o->min, o->max);
+        printf("%-14s   %s=%s  (%s; default %s)  %s\n", "", o->name, o->type == HD_OPT_CHOICE ? "CHOICE" : "VALUE",
+               allowed, o->def, o->help);
+    }
+}
+
+static void show(void *p, const hd_backend_info *in)
+{
+    list_ctx *c = p;
+    if (!in->loads) {
+        printf("%-14s %-40s %-9s %s\n", in->name, "(does not load)", "-", in->path);
+        printf("%-14s   %s\n", "", in->problem);
+        c->bad++;
+        return;
+    }
+    int bits = in->precision;
+    printf("%-14s %-40s %-9s %s\n", in->name, in->engine_version, bits == 64 ? "double" : bits == 32 ? "single" : "?",
+           in->path);
+    if (c->verbose) {
+        if (!in->native) printf("%-14s   plugin interface version %d\n", "", in->version);
+        show_options(in);
     }
 }
 
 int cmd_backends(int argc, char **argv)
 {
-    if (argc > 1 && (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h"))) {
-        printf("Usage: hoistdyn backends\nLists the rigid-body backends: built in, and the plugins found in\n"
-               "$HOISTDYN_PLUGIN_PATH, the build tree and the installed plugin folder.\n");
-        return EXIT_OK;
+    static const struct option opts[] = {
+        {"verbose", no_argument, NULL, 'v'}, {"help", no_argument, NULL, 'h'}, {NULL, 0, NULL, 0}};
+    list_ctx c = {0, 0};
+    int o;
+    while ((o = getopt_long(argc, argv, "vh", opts, NULL)) != -1) {
+        if (o == 'v') c.verbose = 1;
+        else if (o == 'h') {
+            printf("Usage: hoistdyn backends [--verbose]\n"
+                   "Lists the rigid-body backends: built in, and the plugins found in\n"
+                   "$HOISTDYN_PLUGIN_PATH, the build tree and the installed plugin folder. Each plugin is\n"
+                   "probed in a child process (loaded, one engine created and stepped); one that fails or\n"
+                   "crashes is listed as not loading, with the reason or the signal.\n\n"
+                   "  -v, --verbose   also each backend's engine options (--backend NAME:key=value,...)\n"
+                   "  -h, --help      this text\n\n"
+                   "Exit status: 0 listed (also when some plugins do not load), 2 bad usage.\n");
+            return EXIT_OK;
+        } else {
+            return EXIT_USAGE;
+        }
     }
-    if (argc > 1) {
-        fprintf(stderr, "hoistdyn backends: unexpected argument '%s'\n", argv[1]);
+    if (optind < argc) {
+        fprintf(stderr, "hoistdyn backends: unexpected argument '%s'\n", argv[optind]);
         return EXIT_USAGE;
     }
-    int bad = 0;
     printf("%-14s %-40s %-9s %s\n", "backend", "engine", "precision", "loaded from");
-    hd_backend_list(show, &bad);
+    hd_backend_list(show, &c);
     return EXIT_OK;
 }

@@ -7,34 +7,45 @@
 #include <string.h>
 #include <unistd.h>
 
+#include <time.h>
+
 #include "cli_common.h"
 #include "commands.h"
+#include "compare.h"
 #include "hd_registry.h"
 #include "hd_run.h"
 
-static const char *channels[] = {"C1_U_dyn", "C2_U_dyn", "C1_Y", "C2_Y", "P_U_dyn", "P_theta_dyn", "T_drum_left"};
-enum { NCH = sizeof channels / sizeof *channels, LEVELS = 3, MAX_BACKENDS = 8 };
+const char *const compare_channels[COMPARE_NCH] = {"C1_U_dyn", "C2_U_dyn", "C1_Y", "C2_Y",
+                                                  "P_U_dyn", "P_theta_dyn", "T_drum_left"};
+#define channels compare_channels
+enum { NCH = COMPARE_NCH, MAX_BACKENDS = COMPARE_MAX_BACKENDS };
 
 static void usage(FILE *f)
 {
     fprintf(f,
             "Usage: hoistdyn compare [SCENARIO.json] [options]\n"
-            "Runs the scenario on several rigid-body backends at h, h/2 and h/4 and compares each\n"
-            "with the native monolithic run at a fine step.\n\n"
-            "  -b, --backends LIST    comma-separated (default: every backend that loads)\n"
+            "Runs the scenario on several rigid-body backends at a ladder of steps (h, h/2, ...) and\n"
+            "compares each with the native monolithic run at a fine step.\n\n"
+            "  -b, --backends LIST    comma-separated backend specs, each NAME or NAME:key=value,...\n"
+            "                         (a key=value after a comma continues the spec before it), e.g.\n"
+            "                         native,ode:step=quick,iterations=50,mujoco:integrator=rk4\n"
+            "                         (default: every backend that loads; with --work-precision also\n"
+            "                         every value of each engine's choice options)\n"
+            "      --work-precision   the accuracy-versus-cost report: per backend and step the worst\n"
+            "                         channel's error and the CPU time, and the observed order\n"
+            "      --levels N         steps in the ladder (default 3, 4 with --work-precision)\n"
             "      --t-end T          compare the first T seconds only (default: the whole trip)\n"
-            "      --ref-divisor K    reference step h / K (default 16)\n"
+            "      --ref-divisor K    reference step h / K (default 16, 32 with --work-precision)\n"
             "      --csv FILE         also write the table as CSV\n"
             "      --coupling-tol X   co-simulation interface tolerance in m (default 1e-9)\n"
+            "      --coupling-iter N  co-simulation iterations per step at most (default 30)\n"
             "      --staggered        co-simulate without iterating\n"
+            "      --isolate          run each engine in a child process\n"
             "  -s, --set KEY=VALUE    override one scenario value (numerics.h sets h)\n"
             "  -h, --help             this text\n\n"
-            "Exit status: 0 done, 1 a run failed, 2 bad input.\n");
+            "Times exclude each run's set-up (model build, static state, engine creation) on every\n"
+            "backend alike. Exit status: 0 done, 1 a run failed, 2 bad input.\n");
 }
-
-typedef struct {
-    double l2[NCH], max[NCH], wall, h;
-} level_result;
 
 static void errors(const hd_run_result *r, const hd_run_result *ref, level_result *out)
 {
@@ -53,70 +64,132 @@ static void errors(const hd_run_result *r, const hd_run_result *ref, level_resul
         }
         out->l2[c] = sqrt(num / den), out->max[c] = mx;
     }
-    out->wall = r->wall_s, out->h = r->h;
+    out->worst = 0;
+    for (int c = 0; c < NCH; c++)
+        if (out->l2[c] > out->worst || isnan(out->l2[c])) out->worst = out->l2[c];
+    out->h = r->h;
+    out->iterations = r->cosim.steps ? (double)r->cosim.iterations / (double)r->cosim.steps : 0;
 }
 
-static int run_one(const char *name, const hd_scenario *sc, double h, double t_end, const hd_cosim_params *cp,
-                   hd_run_result *res)
+static double cpu_time(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* One run of spec at step h; wall and cpu exclude the set-up on every backend alike (the
+ * native model build is outside, the co-simulation's init is subtracted). */
+static int run_one(const char *spec, const hd_scenario *sc, double h, double t_end, const backend_args *ba,
+                   hd_run_result *res, double *wall, double *cpu)
 {
     hd_scenario s = *sc;
     s.h = h;
     hd_error err = {0};
     hd_backend_ref br;
-    if (hd_backend_load(name, &br, &err) != HD_OK) {
+    if (hd_backend_load(spec, &br, &err) != HD_OK) {
         fprintf(stderr, "hoistdyn compare: %s\n", err.msg);
         return EXIT_USAGE;
     }
-    if (isatty(STDERR_FILENO)) fprintf(stderr, "  running %s at h = %.3g s ...\n", name, h);
+    if (br.api && ba->isolate && hd_backend_isolate(&br, &err) != HD_OK) {
+        fprintf(stderr, "hoistdyn compare: %s\n", err.msg);
+        hd_backend_unload(&br);
+        return EXIT_USAGE;
+    }
+    if (isatty(STDERR_FILENO)) fprintf(stderr, "  running %s at h = %.3g s ...\n", spec, h);
     hd_status st;
+    double c0 = cpu_time();
     if (br.api) {
-        st = hd_run_trip_cosim(&s, br.api, cp, 0, t_end, NULL, NULL, res, &err);
+        hd_cosim_params cp = {ba->coupling_tol, ba->coupling_iter, br.settings, br.n_settings};
+        st = hd_run_trip_cosim(&s, br.api, &cp, 0, t_end, NULL, NULL, res, &err);
+        if (st == HD_OK) {
+            *wall = res->wall_s - res->cosim.init_wall_s;
+            *cpu = cpu_time() - c0 - res->cosim.init_cpu_s;
+        }
     } else {
         hd_hoist *ho = malloc(sizeof *ho);
         st = ho ? hd_hoist_build(ho, &s, 1, &err) : HD_ESYSTEM;
+        c0 = cpu_time();
         if (st == HD_OK) st = hd_run_trip_until(ho, 0, t_end, NULL, NULL, res, &err);
+        if (st == HD_OK) *wall = res->wall_s, *cpu = cpu_time() - c0;
         if (ho) hd_hoist_free(ho);
         free(ho);
     }
     hd_backend_unload(&br);
     if (st != HD_OK) {
-        fprintf(stderr, "hoistdyn compare: %s at h = %g s failed: %s\n", name, h, err.msg);
+        fprintf(stderr, "hoistdyn compare: %s at h = %g s failed: %s\n", spec, h, err.msg);
         return EXIT_FAILED;
     }
     return EXIT_OK;
 }
 
-static void collect_loadable(void *ctx, const char *name, const hd_backend_api *api, const char *path, const char *problem)
+typedef struct {
+    char (*specs)[128];
+    int n, every_choice;
+} collect_ctx;
+
+/* "name" or "name:key=value" */
+static void add_spec(collect_ctx *c, const char *name, const char *key, const char *value)
 {
-    char (*list)[64] = ctx;
-    (void)api, (void)path;
-    if (problem) return;
-    for (int i = 0; i < MAX_BACKENDS; i++)
-        if (!list[i][0]) {
-            snprintf(list[i], 64, "%s", name);
-            return;
-        }
+    if (c->n == MAX_BACKENDS) return;
+    int w = key ? snprintf(c->specs[c->n], 128, "%s:%s=%s", name, key, value) : snprintf(c->specs[c->n], 128, "%s", name);
+    if (w > 0 && w < 128) c->n++;
 }
 
-static void print_tables(FILE *f, char names[][64], int nb, level_result res[][LEVELS], int csv)
+/* every backend that loads; with every_choice, one spec per value of each choice option
+ * besides its default */
+static void collect_loadable(void *ctx, const hd_backend_info *in)
+{
+    collect_ctx *c = ctx;
+    if (!in->loads) return;
+    add_spec(c, in->name, NULL, NULL);
+    for (int k = 0; c->every_choice && k < in->n_options; k++) {
+        const hd_option_info *o = &in->opt[k];
+        if (o->type != HD_OPT_CHOICE) continue;
+        char list[256];
+        snprintf(list, sizeof list, "%s", o->choices);
+        for (char *save = NULL, *v = strtok_r(list, "|", &save); v; v = strtok_r(NULL, "|", &save))
+            if (strcmp(v, o->def)) add_spec(c, in->name, o->name, v);
+    }
+}
+
+/* "a:k=v,k2=v2,b" -> "a:k=v,k2=v2" and "b": a token with '=' but no ':' continues the one
+ * before it */
+static int split_specs(char *list, char specs[][128])
+{
+    int nb = 0;
+    for (char *save = NULL, *tok = strtok_r(list, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+        if (strchr(tok, '=') && !strchr(tok, ':') && nb > 0) {
+            size_t used = strlen(specs[nb - 1]);
+            if (used + strlen(tok) + 2 > 128) return -1;
+            snprintf(specs[nb - 1] + used, 128 - used, ",%s", tok);
+            continue;
+        }
+        if (nb == MAX_BACKENDS || strlen(tok) >= 128) return -1;
+        snprintf(specs[nb++], 128, "%s", tok);
+    }
+    return nb;
+}
+
+static void print_tables(FILE *f, char names[][128], int nb, int levels, level_result res[][COMPARE_MAX_LEVELS], int csv)
 {
     if (csv) fprintf(f, "channel,backend,h_s,rel_l2,max_abs_error,observed_order,wall_s\n");
     for (int c = 0; c < NCH; c++) {
-        if (!csv) fprintf(f, "\n%s\n  %-14s %10s %12s %14s %8s %9s\n", channels[c], "backend", "h [s]", "rel L2 [%]",
+        if (!csv) fprintf(f, "\n%s\n  %-26s %10s %12s %14s %8s %9s\n", channels[c], "backend", "h [s]", "rel L2 [%]",
                           "max |error|", "order", "wall [s]");
         for (int b = 0; b < nb; b++)
-            for (int l = 0; l < LEVELS; l++) {
+            for (int l = 0; l < levels; l++) {
                 const level_result *r = &res[b][l];
                 double order = l > 0 ? log2(res[b][l - 1].l2[c] / r->l2[c]) : NAN;
                 if (isnan(r->l2[c])) continue;
                 if (csv)
-                    fprintf(f, "%s,%s,%.6g,%.6g,%.6g,%.4g,%.4g\n", channels[c], names[b], r->h, r->l2[c], r->max[c], order,
+                    fprintf(f, "%s,\"%s\",%.6g,%.6g,%.6g,%.4g,%.4g\n", channels[c], names[b], r->h, r->l2[c], r->max[c], order,
                             r->wall);
                 else if (l > 0)
-                    fprintf(f, "  %-14s %10.3g %12.5f %14.4g %8.2f %9.3f\n", names[b], r->h, 100 * r->l2[c], r->max[c],
+                    fprintf(f, "  %-26s %10.3g %12.5f %14.4g %8.2f %9.3f\n", names[b], r->h, 100 * r->l2[c], r->max[c],
                             order, r->wall);
                 else
-                    fprintf(f, "  %-14s %10.3g %12.5f %14.4g %8s %9.3f\n", names[b], r->h, 100 * r->l2[c], r->max[c], "",
+                    fprintf(f, "  %-26s %10.3g %12.5f %14.4g %8s %9.3f\n", names[b], r->h, 100 * r->l2[c], r->max[c], "",
                             r->wall);
             }
     }
@@ -127,18 +200,32 @@ int cmd_compare(int argc, char **argv)
     static const struct option opts[] = {
         {"backends", required_argument, NULL, 'b'}, {"t-end", required_argument, NULL, 'E'},
         {"ref-divisor", required_argument, NULL, 'R'}, {"csv", required_argument, NULL, 'C'},
-        {"coupling-tol", required_argument, NULL, 'T'}, {"staggered", no_argument, NULL, 'G'},
+        {"coupling-tol", required_argument, NULL, 'T'}, {"coupling-iter", required_argument, NULL, 'I'},
+        {"staggered", no_argument, NULL, 'G'}, {"isolate", no_argument, NULL, 'Z'},
+        {"work-precision", no_argument, NULL, 'W'}, {"levels", required_argument, NULL, 'L'},
         {"set", required_argument, NULL, 's'}, {"help", no_argument, NULL, 'h'}, {NULL, 0, NULL, 0}};
     scenario_args sa = {0};
     backend_args ba;
     backend_args_default(&ba);
-    char names[MAX_BACKENDS][64] = {{0}}, *list = NULL, *end;
-    double t_end = 0, divisor = 16;
+    static char names[MAX_BACKENDS][128];
+    char *list = NULL, *end;
+    double t_end = 0, divisor = 0;
     const char *csv = NULL;
-    int c;
+    int c, wp = 0, levels = 0;
     while ((c = getopt_long(argc, argv, "b:s:h", opts, NULL)) != -1) {
         switch (c) {
         case 'b': list = optarg; break;
+        case 'W': wp = 1; break;
+        case 'L': {
+            long v = strtol(optarg, &end, 10);
+            if (end == optarg || *end || v < 2 || v > COMPARE_MAX_LEVELS) {
+                fprintf(stderr, "hoistdyn compare: --levels expects a whole number from 2 to %d, got '%s'\n",
+                        COMPARE_MAX_LEVELS, optarg);
+                return EXIT_USAGE;
+            }
+            levels = (int)v;
+            break;
+        }
         case 'E':
             t_end = strtod(optarg, &end);
             if (end == optarg || *end || !(t_end > 0)) {
@@ -155,7 +242,9 @@ int cmd_compare(int argc, char **argv)
             break;
         case 'C': csv = optarg; break;
         case 'T':
+        case 'I':
         case 'G':
+        case 'Z':
             if (backend_args_option(&ba, c, optarg) < 0) return EXIT_USAGE;
             break;
         case 's':
@@ -165,6 +254,8 @@ int cmd_compare(int argc, char **argv)
         default: usage(stderr); return EXIT_USAGE;
         }
     }
+    if (!levels) levels = wp ? 4 : 3;
+    if (!(divisor > 0)) divisor = wp ? 32 : 16;
     if (optind < argc) sa.file = argv[optind++];
     if (optind < argc) {
         fprintf(stderr, "hoistdyn compare: unexpected argument '%s'\n", argv[optind]);
@@ -175,49 +266,63 @@ int cmd_compare(int argc, char **argv)
     if (rc != EXIT_OK) return rc;
     int nb = 0;
     if (list) {
-        for (char *save = NULL, *tok = strtok_r(list, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
-            if (nb == MAX_BACKENDS) {
-                fprintf(stderr, "hoistdyn compare: at most %d backends\n", MAX_BACKENDS);
-                return EXIT_USAGE;
-            }
+        if ((nb = split_specs(list, names)) < 0) {
+            fprintf(stderr, "hoistdyn compare: --backends takes at most %d specs of up to 127 characters\n",
+                    MAX_BACKENDS);
+            return EXIT_USAGE;
+        }
+        for (int b = 0; b < nb; b++) { /* every spec checked before anything runs */
             hd_backend_ref br;
             hd_error err;
-            if (hd_backend_load(tok, &br, &err) != HD_OK) {
+            if (hd_backend_load(names[b], &br, &err) != HD_OK) {
                 fprintf(stderr, "hoistdyn compare: %s\n", err.msg);
                 return EXIT_USAGE;
             }
             hd_backend_unload(&br);
-            snprintf(names[nb++], 64, "%s", tok);
         }
     } else {
-        hd_backend_list(collect_loadable, names);
-        while (nb < MAX_BACKENDS && names[nb][0]) nb++;
+        collect_ctx cc = {names, 0, wp};
+        hd_backend_list(collect_loadable, &cc);
+        nb = cc.n;
     }
-    hd_cosim_params cp = {ba.coupling_tol, ba.coupling_iter};
+    FILE *cf = NULL;
+    if (csv && !(cf = fopen(csv, "w"))) {
+        fprintf(stderr, "hoistdyn compare: cannot write --csv %s\n", csv);
+        return EXIT_USAGE;
+    }
     hd_run_result ref;
-    if ((rc = run_one("native", &sc, sc.h / divisor, t_end, &cp, &ref)) != EXIT_OK) return rc;
-    static level_result res[MAX_BACKENDS][LEVELS];
+    double ref_wall, ref_cpu;
+    if ((rc = run_one("native", &sc, sc.h / divisor, t_end, &ba, &ref, &ref_wall, &ref_cpu)) != EXIT_OK) {
+        if (cf) fclose(cf), remove(csv);
+        return rc;
+    }
+    static level_result res[MAX_BACKENDS][COMPARE_MAX_LEVELS];
     for (int b = 0; b < nb && rc == EXIT_OK; b++)
-        for (int l = 0; l < LEVELS && rc == EXIT_OK; l++) {
+        for (int l = 0; l < levels && rc == EXIT_OK; l++) {
             hd_run_result r;
-            if ((rc = run_one(names[b], &sc, sc.h / (1 << l), t_end, &cp, &r)) != EXIT_OK) break;
+            double wall, cpu;
+            if ((rc = run_one(names[b], &sc, sc.h / (1 << l), t_end, &ba, &r, &wall, &cpu)) != EXIT_OK) break;
             errors(&r, &ref, &res[b][l]);
+            res[b][l].wall = wall, res[b][l].cpu = cpu;
             hd_run_result_free(&r);
         }
     if (rc == EXIT_OK) {
         printf("hoistdyn %s compare: %s system, %.2f s simulated, reference native at h = %.3g s (%.2f s wall)\n",
-               HD_VERSION, sc.variant == HD_VARIANT_TENSIONED ? "tensioned" : "traditional", ref.t_end, ref.h, ref.wall_s);
-        printf("co-simulation: %s\n", cp.tol > 0 ? "iterated to the interface tolerance (IQN-ILS)" : "staggered, one pass");
-        print_tables(stdout, names, nb, res, 0);
-        if (csv) {
-            FILE *f = fopen(csv, "w");
-            if (!f) {
-                fprintf(stderr, "hoistdyn compare: cannot write %s\n", csv);
-                rc = EXIT_FAILED;
-            } else {
-                print_tables(f, names, nb, res, 1);
-                if (fclose(f)) rc = EXIT_FAILED;
-            }
+               HD_VERSION, sc.variant == HD_VARIANT_TENSIONED ? "tensioned" : "traditional", ref.t_end, ref.h, ref_wall);
+        printf("co-simulation: %s%s\n", ba.coupling_tol > 0 ? "iterated to the interface tolerance (IQN-ILS)" : "staggered, one pass",
+               ba.isolate ? ", engines in child processes" : "");
+        if (wp) {
+            compare_work_precision(stdout, cf, names, nb, levels, res);
+        } else {
+            print_tables(stdout, names, nb, levels, res, 0);
+            if (cf) print_tables(cf, names, nb, levels, res, 1);
+        }
+    }
+    if (cf && (fclose(cf) != 0 || rc != EXIT_OK)) {
+        remove(csv);
+        if (rc == EXIT_OK) {
+            fprintf(stderr, "hoistdyn compare: cannot write --csv %s\n", csv);
+            rc = EXIT_FAILED;
         }
     }
     hd_run_result_free(&ref);

@@ -241,8 +241,15 @@ int cmd_run(int argc, char **argv)
         free(h);
         return EXIT_USAGE;
     }
+    if (ba.isolate && hd_backend_isolate(&br, &err) != HD_OK) {
+        fprintf(stderr, "hoistdyn: %s\n", err.msg);
+        hd_backend_unload(&br);
+        hd_hoist_free(h);
+        free(h);
+        return EXIT_USAGE;
+    }
     hd_run_result res;
-    hd_cosim_params cp = {ba.coupling_tol, ba.coupling_iter};
+    hd_cosim_params cp = {ba.coupling_tol, ba.coupling_iter, br.settings, br.n_settings};
     hd_status st = br.api ? hd_run_trip_cosim(&sc, br.api, &cp, fields, 0, progress_line, NULL, &res, &err)
                           : hd_run_trip(h, fields, progress_line, NULL, &res, &err);
     progress_done();

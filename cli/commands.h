@@ -8,5 +8,6 @@ int cmd_backends(int argc, char **argv);
 int cmd_compare(int argc, char **argv);
 int cmd_analyze(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
+int cmd_conformance(int argc, char **argv);
 
 #endif

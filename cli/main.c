@@ -19,7 +19,8 @@ static void usage(FILE *f)
             "  compare  one scenario on several backends against the native DAE, with orders\n"
             "  analyze  spectra, wavelet scalograms, envelopes, dangerous sections, Q and S of a run\n"
             "  sweep    one scenario key over a list or range of values, every run analysed, one\n"
-            "           CSV row per value (the paper's damping sweep, benchmark campaigns)\n\n"
+            "           CSV row per value (the paper's damping sweep, benchmark campaigns)\n"
+            "  conformance  a rigid-body backend checked against the plugin contract\n\n"
             "  hoistdyn COMMAND --help   options of a command\n"
             "  hoistdyn --version        version\n");
 }
@@ -49,6 +50,7 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "compare")) return cmd_compare(argc - 1, argv + 1);
     if (!strcmp(cmd, "analyze")) return cmd_analyze(argc - 1, argv + 1);
     if (!strcmp(cmd, "sweep")) return cmd_sweep(argc - 1, argv + 1);
-    fprintf(stderr, "hoistdyn: unknown command '%s' (commands: run, modes, backends, compare, analyze, sweep; see hoistdyn --help)\n", cmd);
+    if (!strcmp(cmd, "conformance")) return cmd_conformance(argc - 1, argv + 1);
+    fprintf(stderr, "hoistdyn: unknown command '%s' (commands: run, modes, backends, compare, analyze, sweep, conformance; see hoistdyn --help)\n", cmd);
     return EXIT_USAGE;
 }

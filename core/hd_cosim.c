@@ -4,8 +4,16 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "hd_run.h"
+
+static double cpu_time(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
 
 /* slot -> engine body and degree of freedom */
 static void map_bodies(hd_cosim *cs, hd_body_desc *desc, const double *mass)
@@ -71,6 +79,7 @@ hd_status hd_cosim_init(hd_cosim *cs, const hd_scenario *sc, const hd_backend_ap
                         const hd_cosim_params *p, hd_error *err)
 {
     memset(cs, 0, sizeof *cs);
+    double wall0 = hd_wall_time(), cpu0 = cpu_time();
     hd_status st = hd_hoist_build_external(&cs->hoist, sc, 1, cs->ext_pos, err);
     if (st != HD_OK) return st;
     cs->api = api;
@@ -80,8 +89,17 @@ hd_status hd_cosim_init(hd_cosim *cs, const hd_scenario *sc, const hd_backend_ap
     hd_hoist_body_loads(&cs->hoist, 0, zero, zero, mass, load);
     hd_body_desc desc[3];
     map_bodies(cs, desc, mass);
+    if (!cs->hoist.tensioned && !api->set_mass) {
+        hd_hoist_free(&cs->hoist);
+        return hd_error_set(err, HD_EINPUT,
+                            "backend %s cannot change a body's mass (no set_mass), which the traditional variant's "
+                            "conveyances need (they carry a changing length of rope)",
+                            api->name);
+    }
     char msg[512] = "";
-    cs->engine = api->create(desc, cs->n_bodies, msg, sizeof msg);
+    cs->engine = HD_BACKEND_HAS(api, create_with)
+                     ? api->create_with(desc, cs->n_bodies, p->settings, p->settings ? p->n_settings : 0, msg, sizeof msg)
+                     : api->create(desc, cs->n_bodies, msg, sizeof msg);
     if (!cs->engine) {
         hd_hoist_free(&cs->hoist);
         return hd_error_set(err, HD_ESYSTEM, "backend %s: %s", api->name, msg);
@@ -110,6 +128,8 @@ hd_status hd_cosim_init(hd_cosim *cs, const hd_scenario *sc, const hd_backend_ap
         return st != HD_OK ? st : hd_error_set(err, HD_ESYSTEM, "out of memory");
     }
     hd_hoist_rope_forces(&cs->hoist, cs->it.lambda, cs->force);
+    cs->stats.init_wall_s = hd_wall_time() - wall0;
+    cs->stats.init_cpu_s = cpu_time() - cpu0;
     return HD_OK;
 }
 
@@ -248,7 +268,7 @@ hd_status hd_cosim_advance(hd_cosim *cs, double h, hd_error *err)
     hd_hoist_body_loads(ho, t + 0.5 * h, cs->bv.pos, cs->bv.vel, mass, other);
     /* the guides and the cylinder act with the state at t_n; the frame's fictitious force at
      * mid-step (it is known exactly) */
-    if (!ho->tensioned && cs->api->set_mass) {
+    if (!ho->tensioned) { /* set_mass is there (hd_cosim_init checked) */
         cs->api->set_mass(cs->engine, 0, mass[HD_B_UC1], 0);
         cs->api->set_mass(cs->engine, 1, mass[HD_B_UC2], 0);
     }

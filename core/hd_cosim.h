@@ -1,5 +1,5 @@
-/* hd_cosim.h - co-simulation of the rope core with a rigid-body backend (DESIGN.md,
- * "Coupling rope core and engine").
+/* hd_cosim.h - co-simulation of the rope core with a rigid-body backend (docs/backends.md,
+ * "The coupling scheme").
  *
  * The ropes form their own DAE whose body ends follow prescribed displacements; the bodies
  * live in the backend, in frames following the nominal motion. One step t_n -> t_n + h:
@@ -29,11 +29,15 @@
 typedef struct {
     double tol;       /* [m] interface tolerance (pulley rotation counted at r_p); 0: staggered */
     int max_iter;     /* iterations per step before the step fails */
+    /* the engine's options, one per declared option (hd_backend.h; NULL: create() without) */
+    const hd_backend_setting *settings;
+    int n_settings;
 } hd_cosim_params;
 
 typedef struct {
     long steps, iterations, max_iterations_in_step;
     double max_interface_residual;   /* [m] at acceptance */
+    double init_wall_s, init_cpu_s;  /* spent in hd_cosim_init (static state, engine set-up) */
 } hd_cosim_stats;
 
 typedef struct {

@@ -3,9 +3,13 @@
  * ODE's plane is x (lateral) and y (vertical, our z); a Plane2D joint keeps each body in it
  * with rotation about the normal only, and its motors lock what the body may not do: the
  * conveyances' rotation, the pulley's lateral motion (it runs in a slide rail). Gravity is
- * off (the rope pre-stress carries it) and every load comes from the rope core. dWorldStep
- * is ODE's direct (accurate) solver; it integrates a free body with a constant force by
- * semi-implicit Euler. */
+ * off (the rope pre-stress carries it) and every load comes from the rope core.
+ *
+ * Options (--backend ode:step=quick,iterations=50): step=world is dWorldStep, ODE's direct
+ * (accurate) solver of the joint constraints; step=quick is dWorldQuickStep, its iterative
+ * SOR solver with the given number of iterations. Either integrates a free body with a
+ * constant force by semi-implicit Euler; they differ in how exactly the Plane2D motors
+ * hold the locked degrees of freedom (docs/backends.md). */
 #include <math.h>
 #include <ode/ode.h>
 #include <stdio.h>
@@ -23,7 +27,9 @@
 
 typedef struct {
     dWorldID world;
+    int quick;          /* dWorldQuickStep instead of dWorldStep */
     int n;
+    unsigned dofs[MAX_BODIES];
     dBodyID body[MAX_BODIES];
     dJointID plane[MAX_BODIES];
 } engine;
@@ -51,7 +57,20 @@ static void destroy(void *p)
     if (--ode_users == 0) dCloseODE();
 }
 
-static void *create(const hd_body_desc *d, int n, char *err, int errlen)
+static const hd_backend_option options[] = {
+    {"step", HD_OPT_CHOICE, "world", "world|quick", 0, 0,
+     "dWorldStep (direct solver) or dWorldQuickStep (iterative SOR)"},
+    {"iterations", HD_OPT_INT, "20", NULL, 1, 100000, "dWorldQuickStep's SOR iterations (dWorldSetQuickStepNumIterations)"},
+};
+
+static const char *setting(const hd_backend_setting *set, int n_set, const char *name, const char *def)
+{
+    for (int k = 0; k < n_set; k++)
+        if (!strcmp(set[k].name, name)) return set[k].value;
+    return def;
+}
+
+static void *create_with(const hd_body_desc *d, int n, const hd_backend_setting *set, int n_set, char *err, int errlen)
 {
     if (n < 1 || n > MAX_BODIES) {
         snprintf(err, (size_t)errlen, "the ODE backend takes 1 to %d bodies, got %d", MAX_BODIES, n);
@@ -71,6 +90,8 @@ static void *create(const hd_body_desc *d, int n, char *err, int errlen)
         return NULL;
     }
     e->world = dWorldCreate();
+    e->quick = !strcmp(setting(set, n_set, "step", "world"), "quick");
+    dWorldSetQuickStepNumIterations(e->world, atoi(setting(set, n_set, "iterations", "20")));
     dWorldSetGravity(e->world, 0, 0, 0);
     dWorldSetAutoDisableFlag(e->world, 0);
     e->n = n;
@@ -80,6 +101,7 @@ static void *create(const hd_body_desc *d, int n, char *err, int errlen)
             destroy(e);
             return NULL;
         }
+        e->dofs[i] = d[i].dofs;
         e->body[i] = dBodyCreate(e->world);
         set_mass_props(e->body[i], d[i].mass, d[i].inertia);
         dBodySetPosition(e->body[i], 0, 0, 0);
@@ -103,6 +125,11 @@ static void *create(const hd_body_desc *d, int n, char *err, int errlen)
         }
     }
     return e;
+}
+
+static void *create(const hd_body_desc *d, int n, char *err, int errlen)
+{
+    return create_with(d, n, NULL, 0, err, errlen);
 }
 
 static int set_mass(void *p, int i, double mass, double inertia)
@@ -140,6 +167,28 @@ static void restore_state(void *p, const void *buf)
     }
 }
 
+/* dWorldQuickStep's SOR holds the Plane2D joint and its motors only to its iteration count:
+ * the locked degrees of freedom drift (measured by the conformance suite over 1 s of
+ * loads: 1.2e-12 with 20 iterations, 2e-22 with 200). The backend contract wants them
+ * exactly still, so after a quick step the state is put back on the plane and the locks. */
+static void project(engine *e)
+{
+    for (int i = 0; i < e->n; i++) {
+        dBodyID b = e->body[i];
+        const dReal *x = dBodyGetPosition(b), *q = dBodyGetQuaternion(b);
+        const dReal *v = dBodyGetLinearVel(b), *w = dBodyGetAngularVel(b);
+        unsigned f = e->dofs[i];
+        double rot = (f & HD_DOF_ROT) ? 2 * atan2(q[3], q[0]) : 0;
+        dQuaternion qn = {cos(0.5 * rot), 0, 0, sin(0.5 * rot)};
+        double px = (f & HD_DOF_X) ? x[0] : 0, pz = (f & HD_DOF_Z) ? x[1] : 0;
+        double vx = (f & HD_DOF_X) ? v[0] : 0, vz = (f & HD_DOF_Z) ? v[1] : 0, wr = (f & HD_DOF_ROT) ? w[2] : 0;
+        dBodySetPosition(b, px, pz, 0);
+        dBodySetQuaternion(b, qn);
+        dBodySetLinearVel(b, vx, vz, 0);
+        dBodySetAngularVel(b, 0, 0, wr);
+    }
+}
+
 static int step(void *p, double h, const double *loads, char *err, int errlen)
 {
     engine *e = p;
@@ -154,11 +203,12 @@ static int step(void *p, double h, const double *loads, char *err, int errlen)
         dBodyAddForce(e->body[i], loads[3 * i], loads[3 * i + 1], 0);
         dBodyAddTorque(e->body[i], 0, 0, loads[3 * i + 2]);
     }
-    if (!dWorldStep(e->world, h)) {
+    if (!(e->quick ? dWorldQuickStep(e->world, h) : dWorldStep(e->world, h))) {
         restore_state(e, saved);
-        snprintf(err, (size_t)errlen, "dWorldStep failed (out of memory)");
+        snprintf(err, (size_t)errlen, "%s failed (out of memory)", e->quick ? "dWorldQuickStep" : "dWorldStep");
         return -1;
     }
+    if (e->quick) project(e);
     double now[MAX_BODIES * BODY_REALS];
     save_state(e, now);
     for (int k = 0; k < e->n * BODY_REALS; k++)
@@ -196,7 +246,8 @@ static const hd_backend_api api = {
     .version = HD_BACKEND_VERSION, .name = "ode", .engine_version = version, .precision = precision,
     .create = create, .destroy = destroy, .set_mass = set_mass, .step = step, .get_state = get_state,
     .state_size = state_size, .save_state = save_state, .restore_state = restore_state,
-    .set_state = set_state,
+    .set_state = set_state, .struct_size = sizeof(hd_backend_api), .options = options,
+    .n_options = sizeof options / sizeof *options, .create_with = create_with,
 };
 
 const hd_backend_api *hd_backend_entry(void);

@@ -11,6 +11,7 @@ packages=(
   libfftw3-dev                       # FFT and wavelet analysis (analysis/)
   libode-dev                         # ODE backend plugin (optional: skipped when absent)
   libbullet-dev                      # Bullet backend plugins (optional: skipped when absent)
+  libmujoco-dev                      # MuJoCo backend plugin (optional: skipped when absent)
   gnuplot-nox                        # plots of a run (optional at run time)
 )
 

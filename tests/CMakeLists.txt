@@ -27,16 +27,41 @@ hd_test(cwt)
 target_link_libraries(test_cwt hoistdyn_analysis)
 hd_test(stats)
 target_link_libraries(test_stats hoistdyn_analysis)
-hd_test(backend_conformance)
-target_link_libraries(test_backend_conformance hoistdyn_backends)
-hd_test(cross_validation)
-target_link_libraries(test_cross_validation hoistdyn_backends)
-
-# a plugin of the wrong interface version, for the loader's refusal
+# Test plugins, in their own folder (given to the tests through HOISTDYN_PLUGIN_PATH): one
+# of a wrong interface version, and hd_test_plugin.c built as an old (version 1) and a new
+# (version 3) table, one that lets a locked degree of freedom move and one that crashes.
+set(HD_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test_plugins)
 add_library(hd_backend_badversion MODULE plugins/hd_backend_badversion.c)
 target_include_directories(hd_backend_badversion PRIVATE ${CMAKE_SOURCE_DIR}/backends)
-set_target_properties(hd_backend_badversion PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test_plugins)
-add_test(NAME plugins COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_plugins.sh $<TARGET_FILE:hoistdyn> ${CMAKE_BINARY_DIR}/test_plugins)
+set_target_properties(hd_backend_badversion PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${HD_TEST_PLUGIN_DIR})
+foreach(kind OLD NEW LEAKY CRASH)
+  string(TOLOWER ${kind} name)
+  add_library(hd_test_plugin_${name} MODULE plugins/hd_test_plugin.c)
+  target_include_directories(hd_test_plugin_${name} PRIVATE ${CMAKE_SOURCE_DIR}/backends)
+  target_compile_definitions(hd_test_plugin_${name} PRIVATE TP_${kind} TP_NAME="${name}")
+  target_link_libraries(hd_test_plugin_${name} PRIVATE m)
+  set_target_properties(hd_test_plugin_${name} PROPERTIES PREFIX "" OUTPUT_NAME hd_backend_${name}
+                        LIBRARY_OUTPUT_DIRECTORY ${HD_TEST_PLUGIN_DIR})
+endforeach()
+
+# The engine plugins this build made must load in these tests (not be skipped).
+set(HD_ENGINE_DEFS "")
+foreach(engine ODE BULLET BULLET_FLOAT MUJOCO)
+  if(HD_HAVE_${engine})
+    list(APPEND HD_ENGINE_DEFS HD_HAVE_${engine}=1)
+  endif()
+endforeach()
+
+hd_test(backend_conformance)
+target_link_libraries(test_backend_conformance hoistdyn_backends)
+target_compile_definitions(test_backend_conformance PRIVATE ${HD_ENGINE_DEFS})
+set_tests_properties(backend_conformance PROPERTIES ENVIRONMENT "HOISTDYN_PLUGIN_PATH=")
+add_test(NAME backend_conformance_plugins COMMAND test_backend_conformance ${HD_TEST_PLUGIN_DIR})
+hd_test(cross_validation)
+target_link_libraries(test_cross_validation hoistdyn_backends)
+target_compile_definitions(test_cross_validation PRIVATE ${HD_ENGINE_DEFS})
+
+add_test(NAME plugins COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_plugins.sh $<TARGET_FILE:hoistdyn> ${HD_TEST_PLUGIN_DIR})
 hd_test(analysis_trip)
 target_link_libraries(test_analysis_trip hoistdyn_analysis)
 hd_test(modes_along)

@@ -40,7 +40,7 @@ static int native_run(hd_scenario sc, double h, double t_end, hd_run_result *res
 static int cosim_run(hd_scenario sc, const hd_backend_api *api, double h, double t_end, hd_run_result *res)
 {
     hd_error err;
-    hd_cosim_params cp = {1e-9, 30};
+    hd_cosim_params cp = {.tol = 1e-9, .max_iter = 30};
     sc.h = h;
     if (hd_run_trip_cosim(&sc, api, &cp, 0, t_end, NULL, NULL, res, &err) != HD_OK) {
         printf("FAIL: %s at h = %g: %s\n", api->name, h, err.msg);

@@ -110,7 +110,7 @@ static const hd_backend_api api = {
     .version = HD_BACKEND_VERSION, .name = "native-cosim", .engine_version = version,
     .precision = precision, .create = create, .destroy = destroy, .set_mass = set_mass,
     .step = step, .get_state = get_state, .state_size = state_size, .save_state = save_state,
-    .restore_state = restore_state, .set_state = set_state,
+    .restore_state = restore_state, .set_state = set_state, .struct_size = sizeof(hd_backend_api),
 };
 
 const hd_backend_api *hd_backend_native_cosim(void) { return &api; }

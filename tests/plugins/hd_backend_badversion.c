@@ -1,7 +1,7 @@
 /* A plugin built against another interface version: the loader must refuse it. */
 #include "hd_backend.h"
 
-static const hd_backend_api api = {.version = HD_BACKEND_VERSION + 998, .name = "badversion"};
+static const hd_backend_api api = {.version = 999, .name = "badversion"};
 
 const hd_backend_api *hd_backend_entry(void);
 const hd_backend_api *hd_backend_entry(void) { return &api; }

@@ -1,0 +1,79 @@
+/* hoistdyn conformance: the backend contract (backends/hd_conformance.h) checked against
+ * one backend, also a plugin built outside this repository, item by item with what was
+ * measured. */
+#include <getopt.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "cli_common.h"
+#include "commands.h"
+#include "hd_conformance.h"
+#include "hd_registry.h"
+
+static void usage(FILE *f)
+{
+    fprintf(f, "Usage: hoistdyn conformance --backend NAME[:key=value,...] [--isolate]\n"
+               "Checks a rigid-body backend against the plugin contract: precision, a spring against\n"
+               "the exact solution, constant loads, locked degrees of freedom, save/restore bit for bit,\n"
+               "a failed step that changes nothing, set_mass. One line per item with the measured error.\n\n"
+               "  -b, --backend SPEC   the backend and its options (see hoistdyn backends --verbose)\n"
+               "      --isolate        run the engine in a child process (a crash fails the item)\n"
+               "  -h, --help           this text\n\n"
+               "Exit status: 0 every item passed, 1 an item failed, 2 bad input (unknown backend, bad option).\n");
+}
+
+static void print_item(void *ctx, const char *item, int pass, const char *detail)
+{
+    (void)ctx;
+    printf("%-4s  %-14s %s\n", pass ? "pass" : "FAIL", item, detail);
+}
+
+int cmd_conformance(int argc, char **argv)
+{
+    static const struct option opts[] = {{"backend", required_argument, NULL, 'b'},
+                                         {"isolate", no_argument, NULL, 'Z'},
+                                         {"help", no_argument, NULL, 'h'},
+                                         {NULL, 0, NULL, 0}};
+    const char *spec = NULL;
+    int isolate = 0, c;
+    while ((c = getopt_long(argc, argv, "b:h", opts, NULL)) != -1) {
+        if (c == 'b') spec = optarg;
+        else if (c == 'Z') isolate = 1;
+        else if (c == 'h') {
+            usage(stdout);
+            return EXIT_OK;
+        } else {
+            usage(stderr);
+            return EXIT_USAGE;
+        }
+    }
+    if (optind < argc || !spec) {
+        fprintf(stderr, "hoistdyn conformance: %s%s\n", spec ? "unexpected argument " : "--backend NAME is required",
+                spec ? argv[optind] : "");
+        return EXIT_USAGE;
+    }
+    hd_backend_ref ref;
+    hd_error err = {0};
+    if (hd_backend_load(spec, &ref, &err) != HD_OK) {
+        fprintf(stderr, "hoistdyn conformance: %s\n", err.msg);
+        return EXIT_USAGE;
+    }
+    if (!ref.api) {
+        fprintf(stderr, "hoistdyn conformance: native has no plugin table (its bodies are part of the DAE); "
+                        "give an engine backend\n");
+        return EXIT_USAGE;
+    }
+    if (isolate && hd_backend_isolate(&ref, &err) != HD_OK) {
+        fprintf(stderr, "hoistdyn conformance: %s\n", err.msg);
+        hd_backend_unload(&ref);
+        return EXIT_USAGE;
+    }
+    printf("hoistdyn %s conformance: backend %s (%s, interface version %d) from %s\n", HD_VERSION, spec,
+           ref.api->engine_version(), ref.api->version, ref.path);
+    for (int k = 0; k < ref.n_settings; k++)
+        printf("  option %s = %s\n", ref.settings[k].name, ref.settings[k].value);
+    int failed = hd_conformance_run(ref.name, ref.api, ref.settings, ref.n_settings, print_item, NULL);
+    printf("%s: %d item%s failed\n", failed ? "FAILED" : "PASSED", failed, failed == 1 ? "" : "s");
+    hd_backend_unload(&ref);
+    return failed ? EXIT_FAILED : EXIT_OK;
+}

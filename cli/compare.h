@@ -1,0 +1,29 @@
+/* compare.h - what hoistdyn compare's two reports share: the channels compared, one run's
+ * errors against the reference, and the work-precision report (compare_work_precision.c). */
+#ifndef COMPARE_H
+#define COMPARE_H
+
+#include <stdio.h>
+
+#include "hd_run.h"
+
+#define COMPARE_NCH 7
+#define COMPARE_MAX_LEVELS 8
+#define COMPARE_MAX_BACKENDS 16
+
+extern const char *const compare_channels[COMPARE_NCH];
+
+typedef struct {
+    double l2[COMPARE_NCH], max[COMPARE_NCH]; /* relative L2 and largest absolute error per channel */
+    double worst;                             /* the largest relative L2 over the channels */
+    double wall, cpu, h;                      /* [s]: the run without its set-up, and its step */
+    double iterations;                        /* co-simulation iterations per step (0 natively) */
+} level_result;
+
+/* Work-precision report: per backend spec and step, the worst channel's error and the CPU
+ * time, the observed order (least-squares slope of log error against log h over the
+ * ladder, and between the two finest steps); CSV when csv is not NULL. */
+void compare_work_precision(FILE *out, FILE *csv, char specs[][128], int nb, int levels,
+                            level_result res[][COMPARE_MAX_LEVELS]);
+
+#endif
