@@ -1,7 +1,9 @@
 /* Cross-validation of the co-simulated backends against the native monolithic DAE on the
  * first 30 s of the default trip (the acceleration phase included), and the full trip on
- * each engine. The reference is the native run at h = 0.125 ms; how converged it is, is
- * printed (native at 0.25 ms against it). */
+ * each engine, for every engine plugin this build made (HD_HAVE_*: one that does not load
+ * fails, it is not skipped) and each of its integrators or steppers. The reference is the
+ * native run at h = 0.125 ms; how converged it is, is printed (native at 0.25 ms against
+ * it). */
 #include <stdio.h>
 #include <string.h>
 
@@ -37,10 +39,11 @@ static int native_run(hd_scenario sc, double h, double t_end, hd_run_result *res
     return 0;
 }
 
-static int cosim_run(hd_scenario sc, const hd_backend_api *api, double h, double t_end, hd_run_result *res)
+static int cosim_run(hd_scenario sc, const hd_backend_ref *br, double h, double t_end, hd_run_result *res)
 {
     hd_error err;
-    hd_cosim_params cp = {.tol = 1e-9, .max_iter = 30};
+    const hd_backend_api *api = br->api;
+    hd_cosim_params cp = {.tol = 1e-9, .max_iter = 30, .settings = br->settings, .n_settings = br->n_settings};
     sc.h = h;
     if (hd_run_trip_cosim(&sc, api, &cp, 0, t_end, NULL, NULL, res, &err) != HD_OK) {
         printf("FAIL: %s at h = %g: %s\n", api->name, h, err.msg);
@@ -51,7 +54,7 @@ static int cosim_run(hd_scenario sc, const hd_backend_api *api, double h, double
 
 static void row(const char *what, const hd_run_result *r, const hd_run_result *ref, double *e)
 {
-    printf("  %-24s", what);
+    printf("  %-34s", what);
     for (int c = 0; c < NCH; c++) printf(" %10.4f", 100 * (e[c] = rel_l2(r, ref, channels[c])));
     printf(" %8.2f\n", r->wall_s);
 }
@@ -63,26 +66,39 @@ int main(void)
     const double T = 30.0;
     hd_run_result ref, fine;
     if (native_run(sc, 1.25e-4, T, &ref) || native_run(sc, 2.5e-4, T, &fine)) return tu_finish() + 1;
-    printf("relative L2 error [%%] against native at h = 0.125 ms over 0..%.0f s\n  %-24s", T, "run");
+    printf("relative L2 error [%%] against native at h = 0.125 ms over 0..%.0f s\n  %-34s", T, "run");
     for (int c = 0; c < NCH; c++) printf(" %10s", channels[c]);
     printf(" %8s\n", "wall [s]");
     double e[NCH];
     row("native h = 0.25 ms", &fine, &ref, e);
-    const char *names[] = {"native-cosim", "ode", "bullet", "bullet-float"};
+    const char *names[] = {"native-cosim",
+#ifdef HD_HAVE_ODE
+                           "ode", "ode:step=quick",
+#endif
+#ifdef HD_HAVE_BULLET
+                           "bullet",
+#endif
+#ifdef HD_HAVE_BULLET_FLOAT
+                           "bullet-float",
+#endif
+#ifdef HD_HAVE_MUJOCO
+                           "mujoco:integrator=euler", "mujoco:integrator=rk4", "mujoco:integrator=implicit",
+#endif
+    };
     for (size_t i = 0; i < sizeof names / sizeof *names; i++) {
         hd_backend_ref br;
         hd_error err;
         if (hd_backend_load(names[i], &br, &err) != HD_OK) {
-            printf("  %s not available, skipped\n", names[i]);
+            CHECK(0, "%s was built and must load: %.300s", names[i], err.msg);
             continue;
         }
         hd_run_result a, b;
         double ea[NCH], eb[NCH];
         char label[64];
-        if (cosim_run(sc, br.api, 2.5e-4, T, &a) || cosim_run(sc, br.api, 1e-3, T, &b)) return tu_finish() + 1;
-        snprintf(label, sizeof label, "%s h = 0.25 ms", names[i]);
+        if (cosim_run(sc, &br, 2.5e-4, T, &a) || cosim_run(sc, &br, 1e-3, T, &b)) return tu_finish() + 1;
+        snprintf(label, sizeof label, "%s 0.25 ms", names[i]);
         row(label, &a, &ref, ea);
-        snprintf(label, sizeof label, "%s h = 1 ms", names[i]);
+        snprintf(label, sizeof label, "%s 1 ms", names[i]);
         row(label, &b, &ref, eb);
         int single = br.api->precision() < 64;
         if (!single) {
@@ -91,10 +107,18 @@ int main(void)
             CHECK(ea[2] < 0.03, "%s, h = 0.25 ms: pulley within 3 %% (%.3f %%)", names[i], 100 * ea[2]);
         }
         CHECK(eb[0] > ea[0] && eb[1] > ea[1] && eb[2] > ea[2], "%s: the errors at h = 1 ms are larger than at 0.25 ms", names[i]);
+        /* a higher-order engine must not be wasted: with the iterated coupling (trapezoidal
+         * loads) RK4 and the exact integrator converge faster than first order */
+        if (strstr(names[i], "rk4") || !strcmp(names[i], "native-cosim")) {
+            double order = INFINITY;
+            for (int c = 0; c < 3; c++) order = fmin(order, log(eb[c] / ea[c]) / log(4.0));
+            CHECK(order > 1.05, "%s: observed order from 1 ms to 0.25 ms above 1 on every conveyance and the pulley "
+                  "(lowest %.2f)", names[i], order);
+        }
         hd_run_result_free(&a), hd_run_result_free(&b);
         /* the whole trip at the default step: no blow-up with the 4 t pulley on 853 m of rope */
         hd_run_result full;
-        if (cosim_run(sc, br.api, sc.h, 0, &full)) return tu_finish() + 1;
+        if (cosim_run(sc, &br, sc.h, 0, &full)) return tu_finish() + 1;
         CHECK(full.t_end > 78.4 && full.stats.max_constraint_residual < 1e-9,
               "%s: the full trip at h = %g s runs to the end (%.2f s in %.2f s wall, %.2f iterations per step)", names[i],
               sc.h, full.t_end, full.wall_s, (double)full.cosim.iterations / full.cosim.steps);

@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
 # Plugin loading from the command line: an unknown backend and a plugin of the wrong
 # interface version both fail with exit status 2 and a message naming what is available;
-# nothing is written. Usage: test_plugins.sh HOISTDYN TEST_PLUGIN_DIR
+# bad engine options are refused with exit 2 and the valid choices; a plugin that crashes
+# is listed by name and signal while the others still are, and `run --isolate` on it fails
+# with exit 1 naming the signal; `hoistdyn conformance` passes on a good plugin and fails,
+# naming the item, on one that lets a locked degree of freedom move; many plugin folders
+# drop none. Nothing is written on failure. Usage: test_plugins.sh HOISTDYN TEST_PLUGIN_DIR
 set -u
 bin=$1 plugdir=$2
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
@@ -14,16 +18,71 @@ check "unknown backend: message names it and lists the available ones: $(head -c
   'grep -q "\"nosuch\"" "$tmp/err" && grep -q "Available backends: native, native-cosim" "$tmp/err"'
 check "unknown backend: no output folder" '[ ! -e "$tmp/a" ]'
 
-HOISTDYN_PLUGIN_PATH=$plugdir "$bin" run --backend badversion --out "$tmp/b" >"$tmp/out" 2>"$tmp/err"; rc=$?
+export HOISTDYN_PLUGIN_PATH=$plugdir
+"$bin" run --backend badversion --out "$tmp/b" >"$tmp/out" 2>"$tmp/err"; rc=$?
 check "wrong interface version: exit 2 (got $rc)" '[ $rc -eq 2 ]'
 check "wrong interface version: says so and lists the available ones: $(head -c 300 "$tmp/err")" \
   'grep -q "interface version 999" "$tmp/err" && grep -q "Available backends: native" "$tmp/err"'
 check "wrong interface version: no output folder" '[ ! -e "$tmp/b" ]'
 
-HOISTDYN_PLUGIN_PATH=$plugdir "$bin" backends >"$tmp/out" 2>&1; rc=$?
-check "backends lists the broken plugin as not loading (exit $rc)" '[ $rc -eq 0 ] && grep -q "badversion.*does not load" "$tmp/out"'
+"$bin" backends >"$tmp/out" 2>&1; rc=$?
+check "backends lists the broken plugins as not loading (exit $rc)" \
+  '[ $rc -eq 0 ] && grep -q "^badversion .*does not load" "$tmp/out" && grep -q "^crash .*does not load" "$tmp/out"'
+check "backends names the crash: $(grep -A1 '^crash' "$tmp/out" | tail -1)" \
+  'grep -A1 "^crash" "$tmp/out" | grep -q "crashed with signal 11 (Segmentation fault) in create()"'
+check "backends still lists the good plugins after the crash" \
+  'grep -q "^old .*test plugin old" "$tmp/out" && grep -q "^new .*test plugin new" "$tmp/out" && grep -q "^leaky " "$tmp/out"'
 check "backends lists native and native-cosim with their precision" \
   'grep -q "^native .*double" "$tmp/out" && grep -q "^native-cosim .*double" "$tmp/out"'
+
+"$bin" run --backend crash --isolate --no-fields --out "$tmp/c" >"$tmp/out" 2>"$tmp/err"; rc=$?
+check "run --backend crash --isolate: exit 1 (got $rc)" '[ $rc -eq 1 ]'
+check "run --isolate names the signal: $(head -c 300 "$tmp/err")" 'grep -q "signal 11 (Segmentation fault) in create()" "$tmp/err"'
+check "run --isolate: no output folder" '[ ! -e "$tmp/c" ]'
+"$bin" run --backend "crash:" --isolate --out "$tmp/c" >/dev/null 2>&1; rc=$?
+check "an empty option list is accepted (exit $rc, the crash again)" '[ $rc -eq 1 ]'
+
+# bad options: exit 2, the valid ones listed, nothing written
+badopt() { # spec, pattern
+  pat=$2
+  "$bin" run --backend "$1" --out "$tmp/d" >"$tmp/out" 2>"$tmp/err"; rc=$?
+  check "--backend $1: exit 2 (got $rc): $(head -c 200 "$tmp/err")" '[ $rc -eq 2 ] && grep -qF -- "$pat" "$tmp/err" && [ ! -e "$tmp/d" ]'
+}
+badopt "old:speed=3" 'unknown option "speed"; options: none'
+badopt "native:x=1" 'takes no options'
+badopt "old:=3" 'expected key=value'
+if "$bin" backends | grep -q "^ode "; then
+  badopt "ode:iterations=-1" 'iterations expects a whole number from 1 to 100000, got "-1"'
+  badopt "ode:step=slow" 'step expects one of world|quick, got "slow"'
+  badopt "ode:step=quick,step=world" 'given twice'
+fi
+if "$bin" backends | grep -q "^mujoco "; then
+  badopt "mujoco:integrator=nosuch" 'integrator expects one of euler|rk4|implicit, got "nosuch"'
+  badopt "mujoco:nosuch=1" 'unknown option "nosuch"; options: integrator (one of euler|rk4|implicit, default euler)'
+  "$bin" backends --verbose >"$tmp/out"
+  check "backends --verbose lists mujoco's option" 'grep -q "integrator=CHOICE  (euler|rk4|implicit; default euler)" "$tmp/out"'
+fi
+
+# the certifier
+"$bin" conformance --backend old >"$tmp/out" 2>&1; rc=$?
+check "conformance --backend old (interface version 1): exit 0 (got $rc)" '[ $rc -eq 0 ] && grep -q "^PASSED" "$tmp/out"'
+"$bin" conformance --backend leaky >"$tmp/out" 2>&1; rc=$?
+check "conformance --backend leaky: exit 1 (got $rc), naming the item: $(grep FAIL "$tmp/out" | head -c 160)" \
+  '[ $rc -eq 1 ] && grep -q "^FAIL  locked-dofs" "$tmp/out" && [ $(grep -c "^FAIL " "$tmp/out") -eq 1 ]'
+"$bin" conformance --backend crash --isolate >"$tmp/out" 2>&1; rc=$?
+check "conformance --backend crash --isolate: exit 1 (got $rc) naming the signal" \
+  '[ $rc -eq 1 ] && grep -q "FAIL  create .*signal 11" "$tmp/out"'
+"$bin" conformance --backend nosuch >"$tmp/out" 2>&1; rc=$?
+check "conformance --backend nosuch: exit 2 (got $rc)" '[ $rc -eq 2 ]'
+
+# many plugin folders: none dropped (there used to be a limit of 8 with the build and
+# installed folders silently lost)
+many=$(for i in $(seq 1 40); do printf '%s/none%d:' "$tmp" "$i"; done)
+HOISTDYN_PLUGIN_PATH="$many$plugdir" "$bin" backends >"$tmp/out" 2>&1
+check "41 plugin folders: the last one is still searched" 'grep -q "^old " "$tmp/out"'
+if [ -n "$(ls "$(dirname "$bin")/../plugins" 2>/dev/null)" ]; then
+  check "41 plugin folders: the build tree's plugins are still found" 'grep -q "build\|plugins/hd_backend_" "$tmp/out" && [ $(grep -c "plugins/hd_backend_" "$tmp/out") -ge 1 ]'
+fi
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
