@@ -1,20 +1,35 @@
-/* bench_backends.c - wall time of the full default trip on every backend that loads, side
- * by side: native (monolithic DAE), native-cosim and the engine plugins (co-simulation,
- * iterated to 1e-9 m). Repetitions are interleaved across the backends so that all see the
- * same machine noise; medians are quoted. A program, not a test.
+/* bench_backends.c - time of the full default trip on every backend that loads, side by
+ * side: native (monolithic DAE), native-cosim and the engine plugins (co-simulation,
+ * iterated to 1e-9 m), with --isolate also each engine in a child process (the cost of
+ * --isolate). Repetitions are interleaved across the backends so that all see the same
+ * machine noise; medians are quoted, of the wall time and of the CPU time (this process's
+ * and, isolated, the engine process's), each without the run's set-up. A program, not a
+ * test.
  *
- *   bench_backends [--repeat R] [--step H] */
+ *   bench_backends [--repeat R] [--step H] [--isolate] [--backends SPEC;SPEC;...] */
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/utsname.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "hd_registry.h"
 #include "hd_run.h"
 
-enum { MAX_B = 8, MAX_R = 101 };
+enum { MAX_B = 24, MAX_R = 101 };
+
+typedef struct {
+    char spec[128];
+    int isolate;
+} entry;
+
+typedef struct {
+    entry *e;
+    int n, isolate;
+} collect_ctx;
 
 static int cmp(const void *a, const void *b)
 {
@@ -24,11 +39,12 @@ static int cmp(const void *a, const void *b)
 
 static void collect(void *ctx, const hd_backend_info *in)
 {
-    char (*names)[64] = ctx;
-    for (int i = 0; in->loads && i < MAX_B; i++)
-        if (!names[i][0]) {
-            snprintf(names[i], 64, "%s", in->name);
-            return;
+    collect_ctx *c = ctx;
+    if (!in->loads) return;
+    for (int iso = 0; iso <= (c->isolate && !in->native); iso++)
+        if (c->n < MAX_B) {
+            snprintf(c->e[c->n].spec, sizeof c->e[c->n].spec, "%s", in->name);
+            c->e[c->n++].isolate = iso;
         }
 }
 
@@ -46,73 +62,117 @@ static void cpu_model(char *buf, size_t len)
     if (f) fclose(f);
 }
 
+/* CPU seconds of this process and of its reaped children */
+static double cpu_all(void)
+{
+    struct rusage a, b;
+    getrusage(RUSAGE_SELF, &a);
+    getrusage(RUSAGE_CHILDREN, &b);
+    return (double)(a.ru_utime.tv_sec + a.ru_stime.tv_sec + b.ru_utime.tv_sec + b.ru_stime.tv_sec) +
+           1e-6 * (double)(a.ru_utime.tv_usec + a.ru_stime.tv_usec + b.ru_utime.tv_usec + b.ru_stime.tv_usec);
+}
+
+static double median(double *v, int n)
+{
+    double s[MAX_R];
+    memcpy(s, v, (size_t)n * sizeof *s);
+    qsort(s, (size_t)n, sizeof *s, cmp);
+    return n % 2 ? s[n / 2] : 0.5 * (s[n / 2 - 1] + s[n / 2]);
+}
+
 int main(int argc, char **argv)
 {
     static const struct option opts[] = {{"repeat", required_argument, NULL, 'r'}, {"step", required_argument, NULL, 'h'},
-                                         {"help", no_argument, NULL, 'H'}, {NULL, 0, NULL, 0}};
-    int R = 5, c;
+                                         {"isolate", no_argument, NULL, 'i'},      {"backends", required_argument, NULL, 'b'},
+                                         {"help", no_argument, NULL, 'H'},         {NULL, 0, NULL, 0}};
+    int R = 5, c, isolate = 0;
     double step = 0;
-    while ((c = getopt_long(argc, argv, "r:h:", opts, NULL)) != -1) {
+    static entry list[MAX_B];
+    int nb = 0;
+    char *given = NULL;
+    while ((c = getopt_long(argc, argv, "r:h:ib:", opts, NULL)) != -1) {
         if (c == 'r') R = atoi(optarg);
         else if (c == 'h') step = atof(optarg);
+        else if (c == 'i') isolate = 1;
+        else if (c == 'b') given = optarg;
         else {
-            printf("usage: bench_backends [--repeat R] [--step H]\n");
+            printf("usage: bench_backends [--repeat R] [--step H] [--isolate] [--backends SPEC;SPEC;...]\n");
             return c == 'H' ? 0 : 2;
         }
     }
     if (R < 1 || R > MAX_R) R = 5;
-    char names[MAX_B][64] = {{0}}, cpu[256];
-    hd_backend_list(collect, names);
-    int nb = 0;
-    while (nb < MAX_B && names[nb][0]) nb++;
+    if (given) { /* ';' between specs: a spec's options are separated by ',' */
+        snprintf(list[nb++].spec, sizeof list[0].spec, "native");
+        for (char *save = NULL, *t = strtok_r(given, ";", &save); t && nb < MAX_B; t = strtok_r(NULL, ";", &save)) {
+            snprintf(list[nb].spec, sizeof list[nb].spec, "%s", t);
+            list[nb++].isolate = 0;
+            if (isolate && strcmp(t, "native") && nb < MAX_B) list[nb] = list[nb - 1], list[nb++].isolate = 1;
+        }
+    } else {
+        collect_ctx cc = {list, 0, isolate};
+        hd_backend_list(collect, &cc);
+        nb = cc.n;
+    }
     struct utsname u;
     uname(&u);
+    char cpu[256];
     cpu_model(cpu, sizeof cpu);
-    printf("hoistdyn %s backend benchmark: full default trip, %ld CPUs (%s), %s %s\n", HD_VERSION, sysconf(_SC_NPROCESSORS_ONLN),
-           cpu, u.sysname, u.release);
+    printf("hoistdyn %s backend benchmark: full default trip, %ld CPUs (%s), %s %s\n", HD_VERSION,
+           sysconf(_SC_NPROCESSORS_ONLN), cpu, u.sysname, u.release);
     hd_scenario sc;
     hd_scenario_default(&sc);
     if (step > 0) sc.h = step;
-    static double wall[MAX_B][MAX_R];
+    static double wall[MAX_B][MAX_R], cput[MAX_B][MAX_R];
     static hd_run_result last[MAX_B];
     for (int r = 0; r < R; r++)
         for (int b = 0; b < nb; b++) {
             hd_backend_ref br;
             hd_error err;
             hd_run_result res;
-            if (hd_backend_load(names[b], &br, &err) != HD_OK) return 1;
+            if (hd_backend_load(list[b].spec, &br, &err) != HD_OK ||
+                (list[b].isolate && hd_backend_isolate(&br, &err) != HD_OK)) {
+                fprintf(stderr, "%s: %s\n", list[b].spec, err.msg);
+                return 1;
+            }
             hd_status st;
+            double c0 = cpu_all(), set_up = 0;
             if (br.api) {
-                hd_cosim_params cp = {.tol = 1e-9, .max_iter = 30};
+                hd_cosim_params cp = {.tol = 1e-9, .max_iter = 30, .settings = br.settings, .n_settings = br.n_settings};
                 st = hd_run_trip_cosim(&sc, br.api, &cp, 0, 0, NULL, NULL, &res, &err);
+                if (st == HD_OK) set_up = res.cosim.init_wall_s;
             } else {
                 hd_hoist *h = malloc(sizeof *h);
                 st = hd_hoist_build(h, &sc, 1, &err);
+                c0 = cpu_all();
                 if (st == HD_OK) st = hd_run_trip(h, 0, NULL, NULL, &res, &err);
                 hd_hoist_free(h);
                 free(h);
             }
+            double c1 = cpu_all();
             hd_backend_unload(&br);
             if (st != HD_OK) {
-                fprintf(stderr, "%s: %s\n", names[b], err.msg);
+                fprintf(stderr, "%s: %s\n", list[b].spec, err.msg);
                 return 1;
             }
-            wall[b][r] = res.wall_s;
+            wall[b][r] = res.wall_s - set_up;
+            cput[b][r] = c1 - c0 - (br.api ? res.cosim.init_cpu_s : 0);
             if (r > 0) hd_run_result_free(&last[b]);
             last[b] = res;
         }
-    printf("median of %d interleaved runs, h = %.3g s, %.2f s simulated\n\n", R, last[0].h, last[0].t_end);
-    printf("  %-14s %10s %10s %12s %14s %10s\n", "backend", "wall [s]", "x real", "vs native", "iter / step", "min..max");
-    double base = 0;
+    printf("median of %d interleaved runs, h = %.3g s, %.2f s simulated; times without the set-up\n\n", R, last[0].h,
+           last[0].t_end);
+    printf("  %-30s %9s %9s %10s %9s %9s %8s %13s\n", "backend", "wall [s]", "x real", "vs native", "CPU [s]", "vs native",
+           "iter/st", "wall min..max");
+    double base = median(wall[0], R), base_cpu = median(cput[0], R);
     for (int b = 0; b < nb; b++) {
-        double s[MAX_R];
-        memcpy(s, wall[b], (size_t)R * sizeof *s);
-        qsort(s, (size_t)R, sizeof *s, cmp);
-        double med = R % 2 ? s[R / 2] : 0.5 * (s[R / 2 - 1] + s[R / 2]);
-        if (b == 0) base = med;
+        double med = median(wall[b], R), mc = median(cput[b], R), lo = wall[b][0], hi = wall[b][0];
+        for (int r = 1; r < R; r++) lo = wall[b][r] < lo ? wall[b][r] : lo, hi = wall[b][r] > hi ? wall[b][r] : hi;
         double ips = last[b].cosim.steps ? (double)last[b].cosim.iterations / last[b].cosim.steps : 1.0;
-        printf("  %-14s %10.3f %10.1f %11.2fx %14.2f %4.2f..%.2f\n", names[b], med, last[b].t_end / med, med / base, ips,
-               s[0], s[R - 1]);
+        char label[160];
+        if (snprintf(label, sizeof label, "%s%s", list[b].spec, list[b].isolate ? " --isolate" : "") >= (int)sizeof label)
+            label[sizeof label - 1] = 0;
+        printf("  %-30s %9.3f %9.1f %9.2fx %9.3f %8.2fx %8.2f %6.2f..%.2f\n", label, med, last[b].t_end / med,
+               med / base, mc, mc / base_cpu, ips, lo, hi);
         hd_run_result_free(&last[b]);
     }
     return 0;

@@ -84,5 +84,14 @@ if [ -n "$(ls "$(dirname "$bin")/../plugins" 2>/dev/null)" ]; then
   check "41 plugin folders: the build tree's plugins are still found" 'grep -q "build\|plugins/hd_backend_" "$tmp/out" && [ $(grep -c "plugins/hd_backend_" "$tmp/out") -ge 1 ]'
 fi
 
+# compare: backend specs with options in the list, the work-precision CSV
+"$bin" compare --work-precision --t-end 0.1 --levels 2 --backends "native-cosim,old" --csv "$tmp/wp.csv" \
+  >"$tmp/out" 2>"$tmp/err"; rc=$?
+check "compare --work-precision: exit 0 (got $rc), one CSV row per backend and step" \
+  '[ $rc -eq 0 ] && [ $(wc -l <"$tmp/wp.csv") -eq 5 ] && head -1 "$tmp/wp.csv" | grep -q "^backend,h_s,cpu_s,wall_s,iterations_per_step,error_max,"'
+check "compare --work-precision: the observed order per backend" '[ $(grep -c "observed order" "$tmp/out") -eq 2 ]'
+"$bin" compare --t-end 0.1 --backends "native-cosim,old:speed=1" --csv "$tmp/wp2.csv" >"$tmp/out" 2>"$tmp/err"; rc=$?
+check "compare with a bad option: exit 2 (got $rc), nothing written" '[ $rc -eq 2 ] && [ ! -e "$tmp/wp2.csv" ] && grep -q "unknown option" "$tmp/err"'
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
