@@ -34,7 +34,7 @@ test: build
 
 # As on a machine without the engines' -dev packages: plugins skipped, everything else passes.
 test-no-engines: deps
-	cmake -S . -B build-no-engines -DCMAKE_BUILD_TYPE=Release -DHD_WERROR=ON -DHD_WITH_ODE=OFF -DHD_WITH_BULLET=OFF
+	cmake -S . -B build-no-engines -DCMAKE_BUILD_TYPE=Release -DHD_WERROR=ON -DHD_WITH_ODE=OFF -DHD_WITH_BULLET=OFF -DHD_WITH_MUJOCO=OFF
 	cmake --build build-no-engines -j$(JOBS)
 	cd build-no-engines && ctest --output-on-failure
 
