@@ -260,6 +260,8 @@ int cmd_run(int argc, char **argv)
         free(h);
         return EXIT_FAILED;
     }
+    if (br.api && strlen(ba.backend) < sizeof res.backend) /* the spec with its options, as given */
+        snprintf(res.backend, sizeof res.backend, "%s", ba.backend);
     rc = write_outputs(out, h, &res, fields) ? EXIT_FAILED : EXIT_OK;
     if (rc == EXIT_OK && !quiet) print_summary(h, &res, out);
     hd_run_result_free(&res);

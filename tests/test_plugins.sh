@@ -8,6 +8,9 @@
 # drop none. Nothing is written on failure. Usage: test_plugins.sh HOISTDYN TEST_PLUGIN_DIR
 set -u
 bin=$1 plugdir=$2
+# under AddressSanitizer the crashing test plugin must still die of its signal (ASan would
+# otherwise catch the SIGSEGV and exit with status 1)
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}handle_segv=0"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 pass=0 fail=0
 check() { if eval "$2"; then echo "ok  : $1"; pass=$((pass + 1)); else echo "FAIL: $1"; fail=$((fail + 1)); fi; }
