@@ -145,9 +145,10 @@ void hd_backend_list(hd_backend_visit_fn fn, void *ctx)
     char **dirs = search_dirs();
     seen_set seen = {0};
     for (int d = 0; dirs && dirs[d]; d++) {
-        DIR *dir = opendir(dirs[d]);
-        if (!dir) continue;
-        for (struct dirent *e; (e = readdir(dir));) {
+        struct dirent **ents = NULL;
+        int ne = scandir(dirs[d], &ents, NULL, alphasort); /* sorted: the same listing every time */
+        for (int k = 0; k < ne; k++) {
+            const struct dirent *e = ents[k];
             char name[64], path[1024];
             if (!is_module(e->d_name, name, sizeof name)) continue;
             if (!strcmp(name, "native") || !strcmp(name, "native-cosim") || !seen_add(&seen, name))
@@ -156,7 +157,8 @@ void hd_backend_list(hd_backend_visit_fn fn, void *ctx)
             hd_backend_probe(path, name, 1, info);
             fn(ctx, info);
         }
-        closedir(dir);
+        for (int k = 0; k < ne; k++) free(ents[k]);
+        free(ents);
     }
     free(seen.names);
     free(dirs);
