@@ -15,4 +15,6 @@ set xlabel 'CPU time of the run [s]'
 set ylabel 'largest relative L2 error over the channels [%]'
 set title title
 specs = system(sprintf("tail -n +2 '%s' | cut -d'\"' -f2 | uniq | tr ' ' '_' | tr '\\n' ' '", csv))
-plot for [s in specs] csv using (strcol(1) eq s ? $3 : NaN):(100 * $6) skip 1 with linespoints pt 7 title s
+# 8 colours, then dashed: every curve its own colour, dash and point type
+plot for [i=1:words(specs)] csv using (strcol(1) eq word(specs, i) ? $3 : NaN):(100 * $6) skip 1 \
+     with linespoints lc ((i - 1) % 8 + 1) dt 1 + (i - 1) / 8 pt i lw 1.5 title word(specs, i)
