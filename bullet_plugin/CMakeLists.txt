@@ -41,6 +41,7 @@ endfunction()
 
 if(BULLET_F64_FOUND)
   hd_bullet_plugin(hd_backend_bullet bullet BULLET_F64 1 0)
+  set(HD_HAVE_BULLET ON PARENT_SCOPE)
     message(STATUS "Bullet ${BULLET_F64_VERSION} double precision: backend plugin bullet")
 else()
   message(STATUS "bullet-float64.pc not found: the bullet (double) backend plugin is skipped")
