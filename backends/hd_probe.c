@@ -103,9 +103,6 @@ int hd_backend_probe(const char *path, const char *name, int full, hd_backend_in
         return -1;
     }
     memset(pg, 0, sizeof *pg);
-    *info = (hd_backend_info){0};
-    snprintf(info->name, sizeof info->name, "%s", name);
-    snprintf(info->path, sizeof info->path, "%s", path);
     pg->info = *info;
     fflush(NULL);
     pid_t pid = fork();
