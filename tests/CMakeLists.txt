@@ -43,6 +43,11 @@ foreach(kind OLD NEW LEAKY CRASH)
   set_target_properties(hd_test_plugin_${name} PROPERTIES PREFIX "" OUTPUT_NAME hd_backend_${name}
                         LIBRARY_OUTPUT_DIRECTORY ${HD_TEST_PLUGIN_DIR})
 endforeach()
+# the crash must be a real SIGSEGV, also in the sanitizer build (UBSan would stop at the
+# null store first and exit with status 1)
+if(HD_SANITIZE)
+  target_compile_options(hd_test_plugin_crash PRIVATE -fno-sanitize=all)
+endif()
 
 # The engine plugins this build made must load in these tests (not be skipped).
 set(HD_ENGINE_DEFS "")
