@@ -21,7 +21,8 @@ static void usage(FILE *f)
             "  sweep    a design campaign: a grid of scenario keys or random samples, every run\n"
             "           analysed, one CSV row per run, resumable, statistics, local workers or MPI\n"
             "  report   one self-contained HTML page of a run, sweep or study folder\n"
-            "  study    every study of the paper (study paper), the claims checked, the reports\n\n"
+            "  study    every study of the paper (study paper), the claims checked, the reports\n"
+            "  conformance  a rigid-body backend checked against the plugin contract\n\n"
             "  hoistdyn COMMAND --help   options of a command\n"
             "  hoistdyn --version        version\n");
 }
@@ -53,6 +54,7 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "sweep")) return cmd_sweep(argc - 1, argv + 1);
     if (!strcmp(cmd, "report")) return cmd_report(argc - 1, argv + 1);
     if (!strcmp(cmd, "study")) return cmd_study(argc - 1, argv + 1);
-    fprintf(stderr, "hoistdyn: unknown command '%s' (commands: run, modes, backends, compare, analyze, sweep, report, study; see hoistdyn --help)\n", cmd);
+    if (!strcmp(cmd, "conformance")) return cmd_conformance(argc - 1, argv + 1);
+    fprintf(stderr, "hoistdyn: unknown command '%s' (commands: run, modes, backends, compare, analyze, sweep, report, study, conformance; see hoistdyn --help)\n", cmd);
     return EXIT_USAGE;
 }
