@@ -9,6 +9,7 @@ add_library(hoistdyn_analysis STATIC
   hd_cwt.c
   hd_stats.c
   hd_rundir.c
+  hd_manifest.c
   hd_analyze.c
 )
 target_include_directories(hoistdyn_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

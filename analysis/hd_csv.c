@@ -1,6 +1,7 @@
 #include "hd_csv.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -16,6 +17,29 @@ static int is_blank(const char *s)
     for (; *s; s++)
         if (*s != ' ' && *s != '\t') return 0;
     return 1;
+}
+
+/* getline with a bound: a file without newlines (a device, a damaged file) must not be read
+ * into memory whole. Returns the length, -1 at the end of the file, -2 past max bytes, -3
+ * out of memory. */
+static long read_line(FILE *f, char **buf, size_t *cap, size_t max)
+{
+    size_t n = 0;
+    int c;
+    while ((c = getc_unlocked(f)) != EOF) {
+        if (n + 2 > *cap) {
+            size_t nc = *cap ? 2 * *cap : 4096;
+            char *b = realloc(*buf, nc);
+            if (!b) return -3;
+            *buf = b, *cap = nc;
+        }
+        (*buf)[n++] = (char)c;
+        if (c == '\n') break;
+        if (n > max) return -2;
+    }
+    if (n == 0 && c == EOF) return -1;
+    (*buf)[n] = 0;
+    return (long)n;
 }
 
 /* Splits the header in place; returns the number of names or -1 when out of memory. */
@@ -34,14 +58,16 @@ static int split_header(hd_csv *t)
     return n;
 }
 
-/* Parses one data line into row (ncol values); 0 on success, else the failing field's index + 1. */
+/* Parses one data line into row (ncol values); 0 on success, else the failing field's index + 1.
+ * NaN and infinities are refused: hoistdyn never writes them (a run that produces one fails),
+ * and the analysis would turn them into NaN spectra without a word. */
 static int parse_row(const char *line, int ncol, double *row)
 {
     const char *p = line;
     for (int c = 0; c < ncol; c++) {
         char *end;
         row[c] = strtod(p, &end);
-        if (end == p) return c + 1;
+        if (end == p || !isfinite(row[c])) return c + 1;
         while (*end == ' ' || *end == '\t') end++;
         if (c + 1 < ncol) {
             if (*end != ',') return c + 2;
@@ -57,13 +83,31 @@ hd_status hd_csv_read(const char *path, hd_csv *t, hd_error *err)
 {
     memset(t, 0, sizeof *t);
     FILE *f = fopen(path, "r");
-    if (!f) return hd_error_set(err, HD_EINPUT, "cannot read %s: %s", path, strerror(errno));
+    if (!f) return hd_error_set(err, HD_EINPUT, "cannot read %s: %s", hd_q(path), strerror(errno));
+    hd_status st = hd_csv_read_stream(f, path, t, err);
+    fclose(f);
+    return st;
+}
+
+hd_status hd_csv_read_stream(FILE *f, const char *origin, hd_csv *t, hd_error *err)
+{
+    memset(t, 0, sizeof *t);
+    const char *path = hd_q(origin);
     char *line = NULL;
     size_t cap = 0;
     hd_status st = HD_OK;
     long lineno = 1;
-    if (getline(&line, &cap, f) < 0) {
+    long got = read_line(f, &line, &cap, HD_CSV_MAX_LINE);
+    if (got == -1) {
         st = hd_error_set(err, HD_EINPUT, "%s: empty file (no header line)", path);
+        goto done;
+    }
+    if (got == -3) {
+        st = hd_error_set(err, HD_ESYSTEM, "%s: out of memory", path);
+        goto done;
+    }
+    if (got == -2 || strlen(line) != (size_t)got) {
+        st = hd_error_set(err, HD_EINPUT, "%s:1: header line longer than %d bytes or holding a NUL byte", path, HD_CSV_MAX_LINE);
         goto done;
     }
     chomp(line);
@@ -72,11 +116,28 @@ hd_status hd_csv_read(const char *path, hd_csv *t, hd_error *err)
         st = hd_error_set(err, HD_ESYSTEM, "%s: out of memory", path);
         goto done;
     }
+    if (t->ncol > HD_CSV_MAX_COLS) {
+        st = hd_error_set(err, HD_EINPUT, "%s:1: %d columns, at most %d", path, t->ncol, HD_CSV_MAX_COLS);
+        goto done;
+    }
     long rows_cap = 0;
-    while (getline(&line, &cap, f) >= 0) {
+    while ((got = read_line(f, &line, &cap, HD_CSV_MAX_LINE)) != -1) {
         lineno++;
+        if (got == -3) {
+            st = hd_error_set(err, HD_ESYSTEM, "%s: out of memory at line %ld", path, lineno);
+            goto done;
+        }
+        if (got == -2 || strlen(line) != (size_t)got) {
+            st = hd_error_set(err, HD_EINPUT, "%s:%ld: line longer than %d bytes or holding a NUL byte", path, lineno,
+                              HD_CSV_MAX_LINE);
+            goto done;
+        }
         chomp(line);
         if (is_blank(line)) continue;
+        if (t->nrow == HD_CSV_MAX_ROWS) {
+            st = hd_error_set(err, HD_EINPUT, "%s:%ld: more than %d data rows", path, lineno, HD_CSV_MAX_ROWS);
+            goto done;
+        }
         if (t->nrow == rows_cap) {
             /* grow geometrically: one realloc per doubling, not per row */
             long nc = rows_cap ? 2 * rows_cap : 1024;
@@ -89,8 +150,8 @@ hd_status hd_csv_read(const char *path, hd_csv *t, hd_error *err)
         }
         int bad = parse_row(line, t->ncol, t->data + (size_t)t->nrow * (size_t)t->ncol);
         if (bad) {
-            st = hd_error_set(err, HD_EINPUT, "%s:%ld: field %d is missing or not a number (%d columns expected)",
-                              path, lineno, bad, t->ncol);
+            st = hd_error_set(err, HD_EINPUT, "%s:%ld: field %d (%s) is missing or not a finite number (%d columns expected)",
+                              path, lineno, bad, bad <= t->ncol ? hd_q(t->name[bad - 1]) : "past the last column", t->ncol);
             goto done;
         }
         t->nrow++;
@@ -98,7 +159,6 @@ hd_status hd_csv_read(const char *path, hd_csv *t, hd_error *err)
     if (ferror(f)) st = hd_error_set(err, HD_ESYSTEM, "%s: read error: %s", path, strerror(errno));
 done:
     free(line);
-    fclose(f);
     if (st != HD_OK) hd_csv_free(t);
     return st;
 }

@@ -4,7 +4,14 @@
 #ifndef HD_CSV_H
 #define HD_CSV_H
 
+#include <stdio.h>
+
 #include "hd_error.h"
+
+/* Limits (docs/limits.md): a line of fields.csv at the largest output grid is about 200 kB. */
+#define HD_CSV_MAX_LINE (4 << 20)    /* bytes per line */
+#define HD_CSV_MAX_COLS 100000
+#define HD_CSV_MAX_ROWS 10000001     /* the largest time series hoistdyn run writes */
 
 typedef struct {
     int nrow, ncol;
@@ -14,8 +21,11 @@ typedef struct {
 } hd_csv;
 
 /* Reads path into *t (zeroed first). A missing or unreadable file is HD_EINPUT, a row with
- * the wrong number of fields or a field that is not a number HD_EINPUT naming the line. */
+ * the wrong number of fields, a field that is not a finite number, or a table past the limits
+ * above is HD_EINPUT naming the line. */
 hd_status hd_csv_read(const char *path, hd_csv *t, hd_error *err);
+/* The same from an open stream; origin names it in messages. */
+hd_status hd_csv_read_stream(FILE *f, const char *origin, hd_csv *t, hd_error *err);
 void hd_csv_free(hd_csv *t);
 
 /* Index of a column by name, or -1. */

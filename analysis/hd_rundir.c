@@ -8,17 +8,23 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "hd_manifest.h"
 #include "hd_scenario.h"
+
+#define HD_RECORD_MAX_BYTES (1 << 20)
 
 hd_status hd_uniform_sampling(const double *t, int n, int stride, double *t0, double *dt, hd_error *err)
 {
     if (n < 2) return hd_error_set(err, HD_EINPUT, "need at least 2 time samples, got %d", n);
+    for (int k = 0; k < n; k++)
+        if (!isfinite(t[(long)k * stride]))
+            return hd_error_set(err, HD_EINPUT, "time sample %d is not a finite number", k + 1);
     *t0 = t[0];
     *dt = (t[(long)(n - 1) * stride] - t[0]) / (n - 1);
     if (!(*dt > 0)) return hd_error_set(err, HD_EINPUT, "time does not increase (t = %g .. %g)", t[0], t[(long)(n - 1) * stride]);
     for (int k = 1; k < n; k++) {
         double step = t[(long)k * stride] - t[(long)(k - 1) * stride];
-        if (fabs(step - *dt) > 1e-6 * *dt + 2e-6)
+        if (!(fabs(step - *dt) <= 1e-6 * *dt + 2e-6))
             return hd_error_set(err, HD_EINPUT, "not uniformly sampled: step %g s at t = %g s, mean step %g s", step,
                                 t[(long)k * stride], *dt);
     }
@@ -35,10 +41,14 @@ static double json_number(const cJSON *o, const char *group, const char *key, do
 static hd_status read_record(const char *path, hd_rundir *r, hd_error *err)
 {
     FILE *f = fopen(path, "r");
-    if (!f) return errno == ENOENT ? HD_OK : hd_error_set(err, HD_EINPUT, "cannot read %s: %s", path, strerror(errno));
+    if (!f) return hd_error_set(err, HD_EINPUT, "cannot read %s: %s", hd_q(path), strerror(errno));
     fseek(f, 0, SEEK_END);
     long len = ftell(f);
     rewind(f);
+    if (len > HD_RECORD_MAX_BYTES) {
+        fclose(f);
+        return hd_error_set(err, HD_EINPUT, "%s: larger than %d bytes, not a run record", hd_q(path), HD_RECORD_MAX_BYTES);
+    }
     char *text = len >= 0 ? malloc((size_t)len + 1) : NULL;
     size_t got = text ? fread(text, 1, (size_t)len, f) : 0;
     fclose(f);
@@ -49,8 +59,10 @@ static hd_status read_record(const char *path, hd_rundir *r, hd_error *err)
     const cJSON *sc = o ? cJSON_GetObjectItemCaseSensitive(o, "scenario") : NULL;
     if (!cJSON_IsObject(sc)) {
         cJSON_Delete(o);
-        return hd_error_set(err, HD_EINPUT, "%s: not a run record (no \"scenario\" object)", path);
+        return hd_error_set(err, HD_EINPUT, "%s: not a run record (no \"scenario\" object)", hd_q(path));
     }
+    r->simulated_s = json_number(o, "time", "simulated_s", NAN);
+    r->output_rate = json_number(sc, "output", "rate", NAN);
     r->v_max = json_number(sc, "motion", "v_max", r->v_max);
     r->R_d = json_number(sc, "drum", "R_d", r->R_d);
     const cJSON *sys = cJSON_GetObjectItemCaseSensitive(sc, "system");
@@ -61,42 +73,83 @@ static hd_status read_record(const char *path, hd_rundir *r, hd_error *err)
     return HD_OK;
 }
 
+/* dir/name into path; HD_EINPUT when it does not fit. */
+static hd_status file_path(char *path, size_t size, const char *dir, const char *name, hd_error *err)
+{
+    int n = snprintf(path, size, "%s/%s", dir, name);
+    if (n < 0 || (size_t)n >= size)
+        return hd_error_set(err, HD_EINPUT, "%s: path longer than %zu bytes", hd_q(dir), size - 1);
+    return HD_OK;
+}
+
+/* The time series must cover what run.json says was simulated: one row per output interval
+ * from 0 to time.simulated_s (a file cut short at a line boundary still parses). */
+static hd_status check_length(const char *dir, const hd_rundir *r, hd_error *err)
+{
+    if (!(r->simulated_s >= 0) || !(r->output_rate > 0)) return HD_OK;
+    double want = r->simulated_s * r->output_rate + 1;
+    if (fabs(r->series.nrow - want) > 0.5 + 1e-9 * want)
+        return hd_error_set(err, HD_EINPUT,
+                            "%s/timeseries.csv: %d rows, but run.json says %g s were simulated at %g Hz (%.0f rows)",
+                            hd_q(dir), r->series.nrow, r->simulated_s, r->output_rate, want);
+    double t_last = r->t0 + r->dt * (r->series.nrow - 1);
+    if (fabs(t_last - r->simulated_s) > 1e-6 * r->simulated_s + 2e-6)
+        return hd_error_set(err, HD_EINPUT, "%s/timeseries.csv ends at t = %g s, run.json at %g s", hd_q(dir), t_last,
+                            r->simulated_s);
+    return HD_OK;
+}
+
 hd_status hd_rundir_load(const char *dir, hd_rundir *r, hd_error *err)
 {
     memset(r, 0, sizeof *r);
     struct stat st;
     if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode))
-        return hd_error_set(err, HD_EINPUT, "%s: not a run folder (no such directory)", dir);
+        return hd_error_set(err, HD_EINPUT, "%s: not a run folder (no such directory)", hd_q(dir));
+    hd_manifest *m = malloc(sizeof *m);
+    if (!m) return hd_error_set(err, HD_ESYSTEM, "out of memory");
+    hd_status s = hd_manifest_verify(dir, m, err);
+    int has_series = s == HD_OK && hd_manifest_find(m, "timeseries.csv") >= 0;
+    int has_record = s == HD_OK && hd_manifest_find(m, "run.json") >= 0;
+    r->has_fields = s == HD_OK && hd_manifest_find(m, "fields.csv") >= 0;
+    int is_run = s == HD_OK && strcmp(m->kind, "run") == 0;
+    free(m);
+    if (s != HD_OK) return s;
+    if (!is_run || !has_series || !has_record)
+        return hd_error_set(err, HD_EINPUT, "%s: not a run folder (its manifest lists no timeseries.csv and run.json; make one with hoistdyn run --out %s)",
+                            hd_q(dir), hd_q(dir));
     char path[4200];
-    snprintf(path, sizeof path, "%s/timeseries.csv", dir);
-    if (stat(path, &st) != 0)
-        return hd_error_set(err, HD_EINPUT, "%s: not a run folder (no timeseries.csv; make one with hoistdyn run --out %s)",
-                            dir, dir);
-    hd_status s = hd_csv_read(path, &r->series, err);
+    if ((s = file_path(path, sizeof path, dir, "timeseries.csv", err)) != HD_OK) return s;
+    s = hd_csv_read(path, &r->series, err);
     if (s != HD_OK) return s;
     int tc = hd_csv_find(&r->series, "t");
     if (tc < 0) {
         hd_rundir_free(r);
-        return hd_error_set(err, HD_EINPUT, "%s: no \"t\" column", path);
+        return hd_error_set(err, HD_EINPUT, "%s: no \"t\" column", hd_q(path));
     }
     if ((s = hd_uniform_sampling(r->series.data + tc, r->series.nrow, r->series.ncol, &r->t0, &r->dt, err)) != HD_OK) {
-        char m[sizeof err->msg];
-        snprintf(m, sizeof m, "%s", err ? err->msg : "");
+        char msg[sizeof err->msg];
+        snprintf(msg, sizeof msg, "%s", err ? err->msg : "");
         hd_rundir_free(r);
-        return hd_error_set(err, s, "%s: %s", path, m);
+        return hd_error_set(err, s, "%s: %s", hd_q(path), msg);
     }
     hd_scenario def;
     hd_scenario_default(&def);
     r->v_max = def.v_max, r->R_d = def.R_d;
     r->tensioned = hd_csv_find(&r->series, "P_U_dyn") >= 0;
-    snprintf(path, sizeof path, "%s/run.json", dir);
-    if ((s = read_record(path, r, err)) != HD_OK) {
+    int want_fields = r->has_fields;
+    if ((s = file_path(path, sizeof path, dir, "run.json", err)) != HD_OK || (s = read_record(path, r, err)) != HD_OK ||
+        (s = check_length(dir, r, err)) != HD_OK) {
         hd_rundir_free(r);
         return s;
     }
-    snprintf(path, sizeof path, "%s/fields.csv", dir);
-    if (stat(path, &st) == 0) {
-        if ((s = hd_csv_read(path, &r->fields, err)) != HD_OK) {
+    if (r->tensioned != (hd_csv_find(&r->series, "P_U_dyn") >= 0)) {
+        hd_rundir_free(r);
+        return hd_error_set(err, HD_EINPUT, "%s: run.json says %s, but timeseries.csv %s pulley columns", hd_q(dir),
+                            r->tensioned ? "tensioned" : "traditional", r->tensioned ? "has no" : "has");
+    }
+    if (want_fields) {
+        if ((s = file_path(path, sizeof path, dir, "fields.csv", err)) != HD_OK ||
+            (s = hd_csv_read(path, &r->fields, err)) != HD_OK) {
             hd_rundir_free(r);
             return s;
         }

@@ -1,7 +1,7 @@
-/* hd_rundir.h - the contents of a run folder written by `hoistdyn run`: timeseries.csv
- * (required), fields.csv (optional: `run --no-fields` skips it) and run.json (optional: the
+/* hd_rundir.h - the contents of a run folder written by `hoistdyn run`: manifest.json,
+ * timeseries.csv, fields.csv (optional: `run --no-fields` skips it) and run.json (the
  * effective scenario, from which the drum radius and the speed for the excitation frequency
- * are taken; without it the scenario defaults are assumed). */
+ * are taken, and the simulated time the time series must cover). */
 #ifndef HD_RUNDIR_H
 #define HD_RUNDIR_H
 
@@ -16,10 +16,14 @@ typedef struct {
     int tensioned;          /* run.json's variant, else whether P_U_dyn exists */
     double v_max, R_d;      /* from run.json's scenario, else the defaults */
     double t0, dt;          /* uniform sampling of the time series */
+    double simulated_s;     /* run.json's time.simulated_s */
+    double output_rate;     /* run.json's scenario output.rate */
 } hd_rundir;
 
-/* Reads the folder. A missing folder or timeseries.csv, a time series without a "t" column or
- * not uniformly sampled is HD_EINPUT; an unreadable fields.csv or run.json that exists too. */
+/* Reads the folder, which must be a complete run: its manifest.json (hd_manifest.h) present
+ * and every file it lists unchanged, timeseries.csv and run.json among them; only the files it
+ * lists are read. HD_EINPUT for an incomplete or damaged folder, a time series without a "t"
+ * column, not uniformly sampled, holding a NaN, or shorter than run.json's simulated time. */
 hd_status hd_rundir_load(const char *dir, hd_rundir *r, hd_error *err);
 void hd_rundir_free(hd_rundir *r);
 

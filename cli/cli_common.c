@@ -2,12 +2,15 @@
 
 #include <cJSON.h>
 
+#include <dirent.h>
 #include <errno.h>
+#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "hd_manifest.h"
 #include "hd_run.h"
 
 int scenario_args_add_set(scenario_args *a, const char *assignment)
@@ -73,13 +76,62 @@ int backend_args_option(backend_args *b, int opt, const char *arg)
     }
 }
 
+/* Removes dir/.NAME.tmp.PID files whose process is gone (name NULL: of any NAME). A live
+ * process's temporary, and anything not of that form, is left alone. */
+static void clean_stale(const char *dir, const char *name)
+{
+    DIR *d = opendir(dir);
+    if (!d) return;
+    size_t nl = name ? strlen(name) : 0;
+    struct dirent *e;
+    while ((e = readdir(d))) {
+        const char *s = e->d_name, *tag = strstr(s, ".tmp.");
+        if (s[0] != '.' || !tag) continue;
+        if (name && ((size_t)(tag - s) != nl + 1 || strncmp(s + 1, name, nl) != 0)) continue;
+        const char *digits = tag + 5;
+        if (!*digits || digits[strspn(digits, "0123456789")] || strlen(digits) > 9) continue;
+        pid_t pid = (pid_t)atol(digits);
+        if (pid <= 0 || pid == getpid() || kill(pid, 0) == 0 || errno != ESRCH) continue;
+        char path[4096];
+        if (snprintf(path, sizeof path, "%s/%s", dir, s) < (int)sizeof path) unlink(path);
+    }
+    closedir(d);
+}
+
+/* 0 when path may be replaced by a new file: absent, or a regular file. */
+static int replaceable(const char *path, const char **why)
+{
+    struct stat st;
+    if (lstat(path, &st) != 0) return errno == ENOENT ? 0 : (*why = strerror(errno), -1);
+    if (S_ISREG(st.st_mode)) return 0;
+    *why = S_ISDIR(st.st_mode)   ? "a directory"
+           : S_ISLNK(st.st_mode) ? "a symbolic link (give the path it points to)"
+           : S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode) ? "a device"
+           : S_ISFIFO(st.st_mode) ? "a pipe"
+                                  : "not a regular file";
+    return -1;
+}
+
 int atomic_open(atomic_file *af, const char *dir, const char *name)
 {
-    snprintf(af->path, sizeof af->path, "%s/%s", dir, name);
-    snprintf(af->tmp, sizeof af->tmp, "%s/.%s.tmp.%ld", dir, name, (long)getpid());
+    af->f = NULL;
+    int a = snprintf(af->path, sizeof af->path, "%s/%s", dir, name);
+    int b = snprintf(af->tmp, sizeof af->tmp, "%s/.%s.tmp.%ld", dir, name, (long)getpid());
+    if (a < 0 || b < 0 || (size_t)a >= sizeof af->path || (size_t)b >= sizeof af->tmp) {
+        fprintf(stderr, "hoistdyn: cannot write %s/%s: the path is longer than %zu bytes\n", hd_q(dir), hd_q(name),
+                sizeof af->path - 40);
+        return -1;
+    }
+    const char *why = NULL;
+    if (replaceable(af->path, &why)) {
+        fprintf(stderr, "hoistdyn: will not write %s: it is %s; only a regular file or a new name is replaced\n",
+                hd_q(af->path), why);
+        return -1;
+    }
+    clean_stale(dir, name);
     af->f = fopen(af->tmp, "w");
     if (!af->f) {
-        fprintf(stderr, "hoistdyn: cannot write %s: %s\n", af->tmp, strerror(errno));
+        fprintf(stderr, "hoistdyn: cannot write %s: %s\n", hd_q(af->tmp), strerror(errno));
         return -1;
     }
     return 0;
@@ -91,7 +143,7 @@ int atomic_commit(atomic_file *af)
     if (fclose(af->f) != 0) bad = 1;
     af->f = NULL;
     if (bad || rename(af->tmp, af->path) != 0) {
-        fprintf(stderr, "hoistdyn: cannot write %s: %s\n", af->path, strerror(errno));
+        fprintf(stderr, "hoistdyn: cannot write %s: %s\n", hd_q(af->path), strerror(errno));
         remove(af->tmp);
         return -1;
     }
@@ -123,7 +175,9 @@ int atomic_write_json(const char *dir, const char *name, cJSON *doc)
 int make_dirs(const char *path)
 {
     char buf[4096];
-    snprintf(buf, sizeof buf, "%s", path);
+    size_t n = strlen(path);
+    if (n == 0 || n >= sizeof buf) return -1;
+    memcpy(buf, path, n + 1);
     for (char *p = buf + 1; *p; p++) {
         if (*p != '/') continue;
         *p = 0;
@@ -133,6 +187,208 @@ int make_dirs(const char *path)
     if (mkdir(buf, 0777) != 0 && errno != EEXIST) return -1;
     struct stat st;
     return stat(buf, &st) == 0 && S_ISDIR(st.st_mode) ? 0 : -1;
+}
+
+/* The nearest existing folder at or above path must be writable (or path itself when it is
+ * one); 0 when so, else -1 with *why. */
+static int writable_base(const char *path, const char **why)
+{
+    char buf[4096];
+    snprintf(buf, sizeof buf, "%s", path);
+    for (;;) {
+        struct stat st;
+        if (stat(buf, &st) == 0) {
+            if (!S_ISDIR(st.st_mode)) return *why = "a file is in the way on that path", -1;
+            if (access(buf, W_OK | X_OK) != 0) return *why = "its folder is not writable", -1;
+            return 0;
+        }
+        if (errno != ENOENT) return *why = strerror(errno), -1;
+        char *slash = strrchr(buf, '/');
+        while (slash && slash > buf && slash[1] == 0) *slash = 0, slash = strrchr(buf, '/');
+        if (!slash) return access(".", W_OK | X_OK) == 0 ? 0 : (*why = "the current folder is not writable", -1);
+        if (slash == buf) slash[1] = 0;
+        else *slash = 0;
+    }
+}
+
+int check_out_dir(const char *opt, const char *dir)
+{
+    size_t n = strlen(dir);
+    const char *why = NULL;
+    struct stat st;
+    if (n == 0) why = "expected a folder name, got an empty string";
+    else if (n > HD_OUT_MAX) {
+        fprintf(stderr, "hoistdyn: %s: expected a path of at most %d bytes, got %zu bytes\n", opt, HD_OUT_MAX, n);
+        return EXIT_USAGE;
+    } else if (lstat(dir, &st) == 0 && !S_ISDIR(st.st_mode) && !(S_ISLNK(st.st_mode) && stat(dir, &st) == 0 && S_ISDIR(st.st_mode)))
+        why = "exists and is not a folder";
+    else if (writable_base(dir, &why) == 0)
+        return EXIT_OK;
+    fprintf(stderr, "hoistdyn: %s %s: %s\n", opt, n ? hd_q(dir) : "\"\"", why);
+    return EXIT_USAGE;
+}
+
+int check_out_file(const char *opt, const char *path)
+{
+    size_t n = strlen(path);
+    const char *why = NULL;
+    if (n == 0 || path[n - 1] == '/') why = "expected a file name";
+    else if (n > HD_OUT_MAX) why = "the path is too long (docs/limits.md)";
+    else if (replaceable(path, &why) == 0) {
+        char dir[4096];
+        const char *slash = strrchr(path, '/');
+        snprintf(dir, sizeof dir, "%.*s", slash ? (int)(slash - path) : 1, slash ? (slash == path ? "/" : path) : ".");
+        struct stat st;
+        if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode)) why = "its folder does not exist";
+        else if (access(dir, W_OK | X_OK) != 0) why = "its folder is not writable";
+        else return EXIT_OK;
+    }
+    fprintf(stderr, "hoistdyn: %s %s: %s; only a regular file or a new name is written\n", opt, hd_q(path), why);
+    return EXIT_USAGE;
+}
+
+/* ---- result folders ---------------------------------------------------------------------- */
+
+static int unlink_in(const char *dir, const char *name)
+{
+    char path[4096];
+    if (snprintf(path, sizeof path, "%s/%s", dir, name) >= (int)sizeof path) return -1;
+    return unlink(path) == 0 || errno == ENOENT ? 0 : -1;
+}
+
+static int begin_common(result_folder *rf, const char *dir)
+{
+    memset(rf, 0, sizeof *rf);
+    if (strlen(dir) > HD_OUT_MAX) return EXIT_FAILED;   /* check_out_dir said so before */
+    snprintf(rf->dir, sizeof rf->dir, "%s", dir);
+    struct stat st;
+    rf->created = stat(dir, &st) != 0;
+    rf->m = calloc(1, sizeof *rf->m);
+    if (!rf->m) {
+        fprintf(stderr, "hoistdyn: out of memory\n");
+        return EXIT_FAILED;
+    }
+    if (make_dirs(dir) != 0) {
+        fprintf(stderr, "hoistdyn: cannot create output folder %s: %s\n", hd_q(dir), strerror(errno));
+        free(rf->m);
+        rf->m = NULL;
+        return EXIT_FAILED;
+    }
+    clean_stale(dir, NULL);
+    return EXIT_OK;
+}
+
+int result_begin(result_folder *rf, const char *dir, const char *kind)
+{
+    int rc = begin_common(rf, dir);
+    if (rc != EXIT_OK) return rc;
+    snprintf(rf->m->kind, sizeof rf->m->kind, "%s", kind);
+    /* the manifest goes first: from here on the earlier result is incomplete, then its files */
+    hd_manifest *old = malloc(sizeof *old);
+    hd_error err = {0};
+    int had = old && hd_manifest_read(dir, old, &err) == HD_OK;
+    if (unlink_in(dir, HD_MANIFEST_NAME) != 0) {
+        fprintf(stderr, "hoistdyn: cannot remove the earlier %s/%s: %s\n", hd_q(dir), HD_MANIFEST_NAME, strerror(errno));
+        free(old);
+        result_fail(rf);
+        return EXIT_FAILED;
+    }
+    for (int k = 0; had && k < old->n; k++) unlink_in(dir, old->e[k].name);
+    free(old);
+    return EXIT_OK;
+}
+
+int result_begin_analysis(result_folder *rf, const char *dir)
+{
+    int rc = begin_common(rf, dir);
+    if (rc != EXIT_OK) return rc;
+    hd_manifest *old = malloc(sizeof *old);
+    hd_error err = {0};
+    if (!old || hd_manifest_read(dir, old, &err) != HD_OK) {
+        fprintf(stderr, "hoistdyn: %s\n", old ? err.msg : "out of memory");
+        free(old);
+        result_fail(rf);
+        return EXIT_FAILED;
+    }
+    snprintf(rf->m->kind, sizeof rf->m->kind, "%s", old->kind);
+    for (int k = 0; k < old->n; k++)
+        if (strcmp(old->e[k].part, "analysis") != 0) rf->m->e[rf->m->n++] = old->e[k];
+    rf->n_kept = rf->m->n;
+    /* the run alone first, then the earlier analysis may go */
+    if (hd_manifest_write(dir, rf->m, &err) != HD_OK) {
+        fprintf(stderr, "hoistdyn: %s\n", err.msg);
+        free(old);
+        result_fail(rf);
+        return EXIT_FAILED;
+    }
+    for (int k = 0; k < old->n; k++)
+        if (strcmp(old->e[k].part, "analysis") == 0) unlink_in(dir, old->e[k].name);
+    free(old);
+    return EXIT_OK;
+}
+
+int result_open(result_folder *rf, atomic_file *af, const char *name)
+{
+    if (!hd_manifest_name_ok(name) || rf->m->n == HD_MANIFEST_MAX_FILES) {
+        fprintf(stderr, "hoistdyn: will not write %s into a result folder (a plain name, at most %d files)\n", hd_q(name),
+                HD_MANIFEST_MAX_FILES);
+        return -1;
+    }
+    return atomic_open(af, rf->dir, name);
+}
+
+int result_commit(result_folder *rf, atomic_file *af, const char *part)
+{
+    const char *name = strrchr(af->path, '/') + 1;
+    if (atomic_commit(af)) return -1;
+    hd_error err = {0};
+    hd_manifest_entry e;
+    if (hd_manifest_entry_of(rf->dir, name, part, &e, &err) != HD_OK) {
+        fprintf(stderr, "hoistdyn: %s\n", err.msg);
+        unlink_in(rf->dir, name);
+        return -1;
+    }
+    int k = hd_manifest_find(rf->m, name);
+    rf->m->e[k >= 0 ? k : rf->m->n++] = e;
+    return 0;
+}
+
+int result_write_json(result_folder *rf, const char *name, cJSON *doc, const char *part)
+{
+    char *text = cJSON_Print(doc);
+    cJSON_Delete(doc);
+    atomic_file af;
+    if (!text || result_open(rf, &af, name)) {
+        free(text);
+        return -1;
+    }
+    fputs(text, af.f);
+    fputc('\n', af.f);
+    free(text);
+    return result_commit(rf, &af, part);
+}
+
+int result_finish(result_folder *rf)
+{
+    hd_error err = {0};
+    if (hd_manifest_write(rf->dir, rf->m, &err) != HD_OK) {
+        fprintf(stderr, "hoistdyn: %s\n", err.msg);
+        result_fail(rf);
+        return -1;
+    }
+    free(rf->m);
+    rf->m = NULL;
+    return 0;
+}
+
+void result_fail(result_folder *rf)
+{
+    if (!rf->m) return;
+    for (int k = rf->n_kept; k < rf->m->n; k++) unlink_in(rf->dir, rf->m->e[k].name);
+    if (rf->n_kept == 0) unlink_in(rf->dir, HD_MANIFEST_NAME);
+    if (rf->created) rmdir(rf->dir);   /* only when empty */
+    free(rf->m);
+    rf->m = NULL;
 }
 
 static double last_progress;

@@ -7,7 +7,8 @@
 
 #include "hd_scenario.h"
 
-enum { EXIT_OK = 0, EXIT_FAILED = 1, EXIT_USAGE = 2 };
+/* 3: run finished, results written, but not valid on an interval (a slack rope). */
+enum { EXIT_OK = 0, EXIT_FAILED = 1, EXIT_USAGE = 2, EXIT_INVALID = 3 };
 
 #define MAX_SETS 128
 
@@ -46,8 +47,14 @@ int backend_args_option(backend_args *b, int opt, const char *arg);
     "      --coupling-iter N  co-simulation iterations per step at most (default 30)\n"          \
     "      --staggered        co-simulate without iterating (one pass per step)\n"
 
-/* An output file written under a temporary name and renamed into place on commit, so that
- * readers never see a half-written file. */
+/* Longest --out path accepted, in bytes: room is left below PATH_MAX (4096) for the file names
+ * and temporary suffixes added to it (docs/limits.md). */
+#define HD_OUT_MAX 3800
+
+/* An output file written under a temporary name (.NAME.tmp.PID) and renamed into place on
+ * commit, so that readers never see a half-written file. Only a regular file or a new name is
+ * replaced: a device, pipe, directory or symbolic link at dir/name is refused. Temporaries of
+ * the same name left by killed processes are removed. */
 typedef struct {
     FILE *f;
     char path[4096], tmp[4096];
@@ -59,10 +66,47 @@ void atomic_abort(atomic_file *af);
 
 /* Writes a JSON document (and deletes it) atomically into dir/name; 0 on success. */
 struct cJSON;
+struct hd_manifest;
 int atomic_write_json(const char *dir, const char *name, struct cJSON *doc);
 
 /* mkdir -p; 0 on success. */
 int make_dirs(const char *path);
+
+/* Checks, before anything runs, that an output folder given by option opt ("--out") can be
+ * written: not empty, at most HD_OUT_MAX bytes, a folder or a new name under a writable folder.
+ * Prints why not and returns EXIT_USAGE; EXIT_OK otherwise. */
+int check_out_dir(const char *opt, const char *dir);
+
+/* The same for an output file (modes --csv): a regular file or a new name in a writable
+ * folder; a device, pipe, directory or link is refused. */
+int check_out_file(const char *opt, const char *path);
+
+/* ---- result folders (docs/limits.md, "Result folders") ------------------------------------
+ * The files of one result (a run, its analysis, a sweep) are listed with sizes and checksums
+ * in manifest.json, written last (analysis/hd_manifest.h). Beginning a new result removes the
+ * manifest first, then the files of the earlier result it listed; so at every moment the
+ * folder either holds a manifest that matches every file it lists, or none (incomplete).
+ * Temporaries of killed writers are removed on the way. */
+typedef struct {
+    char dir[HD_OUT_MAX + 1];
+    struct hd_manifest *m;   /* the files of this result so far */
+    int n_kept;              /* leading entries carried over (the run, under its analysis) */
+    int created;             /* the folder was made for this result */
+} result_folder;
+
+/* A new result of kind "run" or "sweep" in dir (made if needed). EXIT_OK or EXIT_FAILED. */
+int result_begin(result_folder *rf, const char *dir, const char *kind);
+/* An analysis added to the complete run in dir: the run's files are kept, those of an earlier
+ * analysis removed (the manifest lists only the run's meanwhile). */
+int result_begin_analysis(result_folder *rf, const char *dir);
+int result_open(result_folder *rf, atomic_file *af, const char *name);
+/* Commits af and lists it under part ("run", "analysis", "sweep"); 0 on success. */
+int result_commit(result_folder *rf, atomic_file *af, const char *part);
+int result_write_json(result_folder *rf, const char *name, struct cJSON *doc, const char *part);
+/* Writes the manifest; 0 on success (on failure the result is removed as by result_fail). */
+int result_finish(result_folder *rf);
+/* Removes the files this result wrote; the folder too when it was made for it and is empty. */
+void result_fail(result_folder *rf);
 
 /* Progress line on stderr, only when stderr is a terminal. */
 void progress_line(void *ctx, double t, double t_end);

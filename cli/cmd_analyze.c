@@ -10,6 +10,7 @@
 #include "cli_common.h"
 #include "commands.h"
 #include "hd_analyze.h"
+#include "hd_manifest.h"
 #include "hd_rundir.h"
 
 #define MAX_CHANNELS 32
@@ -33,9 +34,13 @@ static void usage(FILE *f)
             "                         quasi-static part before anything is analysed\n"
             "      --trend-window S   width of the moving average [s] (5)\n"
             "      --cwt-step S       time step of the rows of cwt_<channel>.csv [s] (0.1; 0: every sample)\n"
+            "      --verify           only check that RUN_DIR is a complete result (its manifest.json\n"
+            "                         matches every file) and exit: 0 complete, 2 not\n"
             "  -q, --quiet            no summary on stdout\n"
             "  -h, --help             this text\n\n"
-            "Exit status: 0 done, 1 the analysis or writing failed, 2 bad input.\n");
+            "RUN_DIR must be a complete run (manifest.json written last by hoistdyn run, every file\n"
+            "matching it); the analysis replaces an earlier one as a whole (docs/limits.md).\n"
+            "Exit status: 0 done, 1 the analysis or writing failed, 2 bad input or an incomplete folder.\n");
 }
 
 typedef struct {
@@ -43,7 +48,7 @@ typedef struct {
     const char *channel[MAX_CHANNELS];
     int n_channels;
     double cwt_step;
-    int quiet;
+    int quiet, verify;
     hd_analysis_opts o;
 } options;
 
@@ -52,7 +57,7 @@ static int parse_number(const char *opt, const char *text, double *v)
     char *end;
     *v = strtod(text, &end);
     if (end == text || *end || !isfinite(*v)) {
-        fprintf(stderr, "hoistdyn analyze: %s expects a number, got '%s'\n", opt, text);
+        fprintf(stderr, "hoistdyn analyze: %s expects a number, got '%s'\n", opt, hd_q(text));
         return -1;
     }
     return 0;
@@ -60,13 +65,14 @@ static int parse_number(const char *opt, const char *text, double *v)
 
 static int parse_args(int argc, char **argv, options *op)
 {
-    enum { O_FMIN = 256, O_FMAX, O_NSCALES, O_WINDOW, O_DETREND, O_TREND, O_STEP };
+    enum { O_FMIN = 256, O_FMAX, O_NSCALES, O_WINDOW, O_DETREND, O_TREND, O_STEP, O_VERIFY };
     static const struct option opts[] = {
         {"channel", required_argument, NULL, 'c'}, {"fmin", required_argument, NULL, O_FMIN},
         {"fmax", required_argument, NULL, O_FMAX}, {"nscales", required_argument, NULL, O_NSCALES},
         {"window", required_argument, NULL, O_WINDOW}, {"detrend", required_argument, NULL, O_DETREND},
         {"trend-window", required_argument, NULL, O_TREND}, {"cwt-step", required_argument, NULL, O_STEP},
-        {"quiet", no_argument, NULL, 'q'}, {"help", no_argument, NULL, 'h'}, {NULL, 0, NULL, 0}};
+        {"verify", no_argument, NULL, O_VERIFY}, {"quiet", no_argument, NULL, 'q'},
+        {"help", no_argument, NULL, 'h'}, {NULL, 0, NULL, 0}};
     memset(op, 0, sizeof *op);
     hd_analysis_default_opts(&op->o);
     op->cwt_step = 0.1;
@@ -90,37 +96,38 @@ static int parse_args(int argc, char **argv, options *op)
         case O_NSCALES:
             if (parse_number("--nscales", optarg, &v)) return EXIT_USAGE;
             if (v < 2 || v > 10000 || v != (int)v) {
-                fprintf(stderr, "hoistdyn analyze: --nscales expects a whole number in 2..10000, got '%s'\n", optarg);
+                fprintf(stderr, "hoistdyn analyze: --nscales expects a whole number in 2..10000, got '%s'\n", hd_q(optarg));
                 return EXIT_USAGE;
             }
             op->o.cwt.nscales = (int)v;
             break;
         case O_WINDOW:
             if (hd_window_parse(optarg, &op->o.window)) {
-                fprintf(stderr, "hoistdyn analyze: --window expects hann or none, got '%s'\n", optarg);
+                fprintf(stderr, "hoistdyn analyze: --window expects hann or none, got '%s'\n", hd_q(optarg));
                 return EXIT_USAGE;
             }
             break;
         case O_DETREND:
             if (hd_detrend_parse(optarg, &op->o.detrend.kind)) {
-                fprintf(stderr, "hoistdyn analyze: --detrend expects none, mean, linear or movavg, got '%s'\n", optarg);
+                fprintf(stderr, "hoistdyn analyze: --detrend expects none, mean, linear or movavg, got '%s'\n", hd_q(optarg));
                 return EXIT_USAGE;
             }
             break;
         case O_TREND:
             if (parse_number("--trend-window", optarg, &op->o.detrend.window_s)) return EXIT_USAGE;
             if (!(op->o.detrend.window_s > 0)) {
-                fprintf(stderr, "hoistdyn analyze: --trend-window expects a number of seconds > 0, got '%s'\n", optarg);
+                fprintf(stderr, "hoistdyn analyze: --trend-window expects a number of seconds > 0, got '%s'\n", hd_q(optarg));
                 return EXIT_USAGE;
             }
             break;
         case O_STEP:
             if (parse_number("--cwt-step", optarg, &op->cwt_step)) return EXIT_USAGE;
             if (op->cwt_step < 0) {
-                fprintf(stderr, "hoistdyn analyze: --cwt-step expects a number of seconds >= 0, got '%s'\n", optarg);
+                fprintf(stderr, "hoistdyn analyze: --cwt-step expects a number of seconds >= 0, got '%s'\n", hd_q(optarg));
                 return EXIT_USAGE;
             }
             break;
+        case O_VERIFY: op->verify = 1; break;
         case 'q': op->quiet = 1; break;
         case 'h': usage(stdout); return -1;
         default: usage(stderr); return EXIT_USAGE;
@@ -132,7 +139,7 @@ static int parse_args(int argc, char **argv, options *op)
     }
     op->dir = argv[optind++];
     if (optind < argc) {
-        fprintf(stderr, "hoistdyn analyze: unexpected argument '%s' (one run folder)\n", argv[optind]);
+        fprintf(stderr, "hoistdyn analyze: unexpected argument '%s' (one run folder)\n", hd_q(argv[optind]));
         return EXIT_USAGE;
     }
     return EXIT_OK;
@@ -140,25 +147,25 @@ static int parse_args(int argc, char **argv, options *op)
 
 /* ---- CSV outputs ----------------------------------------------------------------------- */
 
-static int write_spectrum(const char *dir, const char *ch, const hd_channel_analysis *a)
+static int write_spectrum(result_folder *rf, const char *ch, const hd_channel_analysis *a)
 {
     char name[128];
     snprintf(name, sizeof name, "spectrum_%s.csv", ch);
     atomic_file af;
-    if (atomic_open(&af, dir, name)) return -1;
+    if (result_open(rf, &af, name)) return -1;
     fputs("freq,amplitude\n", af.f);
     for (int k = 0; k < a->spec.nfreq; k++) fprintf(af.f, "%.8g,%.8g\n", k * a->spec.df, a->spec.amp[k]);
-    return atomic_commit(&af);
+    return result_commit(rf, &af, "analysis");
 }
 
 /* Long format, one row per (time, frequency), a blank line after each time (gnuplot's pm3d
  * reads the scans from it; CSV readers skip blank lines). */
-static int write_cwt(const char *dir, const char *ch, const hd_channel_analysis *a, double step)
+static int write_cwt(result_folder *rf, const char *ch, const hd_channel_analysis *a, double step)
 {
     char name[128];
     snprintf(name, sizeof name, "cwt_%s.csv", ch);
     atomic_file af;
-    if (atomic_open(&af, dir, name)) return -1;
+    if (result_open(rf, &af, name)) return -1;
     const hd_cwt *w = &a->cwt;
     int every = step > 0 ? (int)lround(step / a->dt) : 1;
     if (every < 1) every = 1;
@@ -171,36 +178,36 @@ static int write_cwt(const char *dir, const char *ch, const hd_channel_analysis 
                     hd_cwt_amplitude(w, j, k), w->coi_freq[k], hd_cwt_in_coi(w, j, k));
         fputc('\n', af.f);
     }
-    return atomic_commit(&af);
+    return result_commit(rf, &af, "analysis");
 }
 
-static int write_fields(const char *dir, const hd_field_analysis *fa)
+static int write_fields(result_folder *rf, const hd_field_analysis *fa)
 {
     atomic_file af;
-    if (atomic_open(&af, dir, "envelope.csv")) return -1;
+    if (result_open(rf, &af, "envelope.csv")) return -1;
     fputs("t,amp_left,pos_left,amp_right,pos_right\n", af.f);
     for (int k = 0; k < fa->n_t; k++)
         fprintf(af.f, "%.6f,%.8g,%.6g,%.8g,%.6g\n", fa->t[k], fa->amp[0][k], fa->pos[0][k], fa->amp[1][k], fa->pos[1][k]);
-    if (atomic_commit(&af)) return -1;
-    if (atomic_open(&af, dir, "dangerous_sections.csv")) return -1;
+    if (result_commit(rf, &af, "analysis")) return -1;
+    if (result_open(rf, &af, "dangerous_sections.csv")) return -1;
     fputs("bin_centre,count_left,count_right,fraction_left,fraction_right\n", af.f);
     for (int b = 0; b < fa->nbins; b++)
         fprintf(af.f, "%.6g,%ld,%ld,%.6g,%.6g\n", (b + 0.5) / fa->nbins, fa->count[0][b], fa->count[1][b],
                 (double)fa->count[0][b] / fa->n_t, (double)fa->count[1][b] / fa->n_t);
-    return atomic_commit(&af);
+    return result_commit(rf, &af, "analysis");
 }
 
-static int write_markers(const char *dir, const options *op, const hd_channel_analysis *a)
+static int write_markers(result_folder *rf, const options *op, const hd_channel_analysis *a)
 {
     atomic_file af;
-    if (atomic_open(&af, dir, "markers.csv")) return -1;
+    if (result_open(rf, &af, "markers.csv")) return -1;
     fputs("channel,f_peak,amp_peak,f_excitation,amp_excitation,t_cwt_max,f_cwt_max,amp_cwt_max\n", af.f);
     for (int c = 0; c < op->n_channels; c++) {
         const hd_peak *p = a[c].n_peaks ? &a[c].peak[0] : NULL;
         fprintf(af.f, "%s,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", op->channel[c], p ? p->freq : NAN, p ? p->amp : NAN,
                 a[c].f_exc, a[c].amp_exc, a[c].cwt_max.t, a[c].cwt_max.f, a[c].cwt_max.amp);
     }
-    return atomic_commit(&af);
+    return result_commit(rf, &af, "analysis");
 }
 
 /* ---- analysis.json -------------------------------------------------------------------- */
@@ -294,7 +301,7 @@ static cJSON *fields_json(const hd_field_analysis *fa, const hd_body_channel *b,
     return o;
 }
 
-static int write_json(const char *dir, const options *op, const hd_rundir *r, const hd_channel_analysis *a,
+static int write_json(result_folder *rf, const options *op, const hd_rundir *r, const hd_channel_analysis *a,
                       const hd_field_analysis *fa, const hd_body_channel *b, int nb)
 {
     cJSON *o = cJSON_CreateObject();
@@ -319,7 +326,7 @@ static int write_json(const char *dir, const options *op, const hd_rundir *r, co
     cJSON *chs = cJSON_AddObjectToObject(o, "channels");
     for (int c = 0; c < op->n_channels; c++) cJSON_AddItemToObject(chs, op->channel[c], channel_json(&a[c], ph));
     cJSON_AddItemToObject(o, "fields", fa ? fields_json(fa, b, nb) : cJSON_CreateNull());
-    return atomic_write_json(dir, "analysis.json", o);
+    return result_write_json(rf, "analysis.json", o, "analysis");
 }
 
 /* ---- the command ------------------------------------------------------------------------ */
@@ -332,10 +339,16 @@ static int check_channels(options *op, const hd_rundir *r)
             if (hd_csv_find(&r->series, def[k]) >= 0) op->channel[op->n_channels++] = def[k];
     }
     for (int c = 0; c < op->n_channels; c++) {
+        /* the name becomes part of file names (spectrum_<channel>.csv) */
+        if (strlen(op->channel[c]) > 64 || op->channel[c][strspn(op->channel[c], "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_")]) {
+            fprintf(stderr, "hoistdyn analyze: --channel expects a column name of letters, digits and '_' (at most 64), got '%s'\n",
+                    hd_q(op->channel[c]));
+            return EXIT_USAGE;
+        }
         if (strcmp(op->channel[c], "t") != 0 && hd_csv_find(&r->series, op->channel[c]) >= 0) continue;
-        fprintf(stderr, "hoistdyn analyze: unknown channel '%s' in %s/timeseries.csv; available:", op->channel[c], op->dir);
+        fprintf(stderr, "hoistdyn analyze: unknown channel '%s' in %s/timeseries.csv; available:", hd_q(op->channel[c]), hd_q(op->dir));
         for (int k = 0; k < r->series.ncol; k++)
-            if (strcmp(r->series.name[k], "t") != 0) fprintf(stderr, " %s", r->series.name[k]);
+            if (strcmp(r->series.name[k], "t") != 0) fprintf(stderr, " %s", hd_q(r->series.name[k]));
         fputc('\n', stderr);
         return EXIT_USAGE;
     }
@@ -348,7 +361,7 @@ static int check_channels(options *op, const hd_rundir *r)
 
 static void print_summary(const options *op, const hd_channel_analysis *a, const hd_field_analysis *fa)
 {
-    printf("hoistdyn analyze %s: detrend %s, window %s, wavelet band %g .. %g Hz on %d scales\n", op->dir,
+    printf("hoistdyn analyze %s: detrend %s, window %s, wavelet band %g .. %g Hz on %d scales\n", hd_q(op->dir),
            hd_detrend_name(op->o.detrend.kind), hd_window_name(op->o.window), op->o.cwt.fmin, op->o.cwt.fmax, op->o.cwt.nscales);
     for (int c = 0; c < op->n_channels; c++) {
         printf("  %-12s spectrum peak", op->channel[c]);
@@ -370,7 +383,7 @@ static void print_summary(const options *op, const hd_channel_analysis *a, const
     } else {
         printf("  no fields.csv: no envelopes, dangerous sections or Q_total\n");
     }
-    printf("  results in %s/\n", op->dir);
+    printf("  results in %s/\n", hd_q(op->dir));
 }
 
 static int analyze_fields(const options *op, const hd_rundir *r, hd_field_analysis *fa, hd_body_channel *b, int *nb)
@@ -378,7 +391,7 @@ static int analyze_fields(const options *op, const hd_rundir *r, hd_field_analys
     hd_error err = {0};
     hd_field_view v;
     if (hd_field_view_from_csv(&r->fields, &v, &err) != HD_OK) {
-        fprintf(stderr, "hoistdyn analyze: %s/fields.csv: %s\n", op->dir, err.msg);
+        fprintf(stderr, "hoistdyn analyze: %s/fields.csv: %s\n", hd_q(op->dir), err.msg);
         return EXIT_USAGE;
     }
     static const char *names[3] = {"C1_U_dyn", "C2_U_dyn", "P_U_dyn"};
@@ -401,9 +414,27 @@ int cmd_analyze(int argc, char **argv)
     if (rc != EXIT_OK) return rc < 0 ? EXIT_OK : rc;
     hd_rundir r;
     hd_error err = {0};
+    if (strlen(op.dir) > HD_OUT_MAX) {
+        fprintf(stderr, "hoistdyn analyze: RUN_DIR: expected a path of at most %d bytes, got %zu\n", HD_OUT_MAX, strlen(op.dir));
+        return EXIT_USAGE;
+    }
     if (hd_rundir_load(op.dir, &r, &err) != HD_OK) {
         fprintf(stderr, "hoistdyn analyze: %s\n", err.msg);
         return err.status == HD_EINPUT ? EXIT_USAGE : EXIT_FAILED;
+    }
+    if (op.verify) {
+        hd_manifest *m = malloc(sizeof *m);
+        rc = m && hd_manifest_verify(op.dir, m, &err) == HD_OK ? EXIT_OK : EXIT_USAGE;
+        if (rc == EXIT_OK && !op.quiet) {
+            int na = 0;
+            for (int k = 0; k < m->n; k++) na += strcmp(m->e[k].part, "analysis") == 0;
+            printf("%s: complete %s, %d files (%d of its analysis)\n", hd_q(op.dir), m->kind, m->n, na);
+        } else if (rc != EXIT_OK) {
+            fprintf(stderr, "hoistdyn analyze: %s\n", m ? err.msg : "out of memory");
+        }
+        free(m);
+        hd_rundir_free(&r);
+        return rc;
     }
     if ((rc = check_channels(&op, &r)) != EXIT_OK) {
         hd_rundir_free(&r);
@@ -426,11 +457,16 @@ int cmd_analyze(int argc, char **argv)
         rc = analyze_fields(&op, &r, &fa, b, &nb);
         have_fa = rc == EXIT_OK;
     }
+    result_folder rf;
+    if (rc == EXIT_OK) rc = result_begin_analysis(&rf, op.dir);
+    int begun = rc == EXIT_OK;
     for (int c = 0; c < op.n_channels && rc == EXIT_OK; c++)
-        if (write_spectrum(op.dir, op.channel[c], &a[c]) || write_cwt(op.dir, op.channel[c], &a[c], op.cwt_step)) rc = EXIT_FAILED;
-    if (rc == EXIT_OK && have_fa && write_fields(op.dir, &fa)) rc = EXIT_FAILED;
-    if (rc == EXIT_OK && (write_markers(op.dir, &op, a) || write_json(op.dir, &op, &r, a, have_fa ? &fa : NULL, b, nb)))
+        if (write_spectrum(&rf, op.channel[c], &a[c]) || write_cwt(&rf, op.channel[c], &a[c], op.cwt_step)) rc = EXIT_FAILED;
+    if (rc == EXIT_OK && have_fa && write_fields(&rf, &fa)) rc = EXIT_FAILED;
+    if (rc == EXIT_OK && (write_markers(&rf, &op, a) || write_json(&rf, &op, &r, a, have_fa ? &fa : NULL, b, nb)))
         rc = EXIT_FAILED;
+    if (begun && rc != EXIT_OK) result_fail(&rf);
+    else if (begun && result_finish(&rf)) rc = EXIT_FAILED;
     if (rc == EXIT_OK && !op.quiet) print_summary(&op, a, have_fa ? &fa : NULL);
     for (int c = 0; a && c < op.n_channels; c++) hd_channel_analysis_free(&a[c]);
     free(a);

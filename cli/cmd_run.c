@@ -24,15 +24,17 @@ static void usage(FILE *f)
             "      --no-fields        skip the rope fields (fields.csv)\n"
             "  -q, --quiet            no summary on stdout\n"
             "  -h, --help             this text\n\n"
-            "Exit status: 0 done, 1 the simulation failed, 2 bad input.\n");
+            "Exit status: 0 done, 1 the simulation or the writing failed, 2 bad input, 3 done but a\n"
+            "rope went slack (its tension below zero): the results are written, and the interval\n"
+            "where they are not valid is in the summary and run.json (\"validity\").\n");
 }
 
-static int write_csv(const char *dir, const char *name, int nrow, int ncol, const double *data,
+static int write_csv(result_folder *rf, const char *name, int nrow, int ncol, const double *data,
                      const double *tcol, const char *const *names, int (*namefn)(int, char *, int, const void *),
                      const void *ctx)
 {
     atomic_file af;
-    if (atomic_open(&af, dir, name)) return -1;
+    if (result_open(rf, &af, name)) return -1;
     char buf[64];
     if (tcol) fputs("t,", af.f);
     for (int c = 0; c < ncol; c++) {
@@ -48,7 +50,7 @@ static int write_csv(const char *dir, const char *name, int nrow, int ncol, cons
         const double *row = data + (size_t)r * ncol;
         for (int c = 0; c < ncol; c++) fprintf(af.f, "%.10g%c", row[c], c + 1 < ncol ? ',' : '\n');
     }
-    return atomic_commit(&af);
+    return result_commit(rf, &af, "run");
 }
 
 typedef struct {
@@ -94,9 +96,59 @@ static double traction_ratio(const hd_run_result *r, double *min_tension)
     return worst;
 }
 
+/* The model has no slack: a rope is an elastic continuum that carries compression as well as
+ * tension. Where any rope tension goes below zero the results do not describe a real hoist;
+ * that interval is reported (and exit status 3) rather than hidden in a warning. */
+static const char *tension_channels[] = {"T_drum_left", "T_drum_right", "T_C1_lift", "T_C1_comp", "T_C2_lift",
+                                         "T_C2_comp",   "T_P_left",     "T_P_right"};
+
+typedef struct {
+    int slack;                 /* some tension < 0 */
+    double from_s, to_s;       /* first and last sample with a negative tension */
+    double min_tension;        /* the lowest tension of any rope end, and where */
+    const char *channel;
+    double t_min;
+} validity;
+
+static void find_slack(const hd_run_result *r, validity *v)
+{
+    memset(v, 0, sizeof *v);
+    v->min_tension = INFINITY, v->from_s = v->to_s = NAN;
+    for (size_t c = 0; c < sizeof tension_channels / sizeof *tension_channels; c++) {
+        int col = hd_observe_find(&r->ch, tension_channels[c]);
+        for (int k = 0; col >= 0 && k < r->n_samples; k++) {
+            double x = r->series[(size_t)k * r->ch.n + col], t = r->series[(size_t)k * r->ch.n];
+            if (x < v->min_tension) v->min_tension = x, v->channel = tension_channels[c], v->t_min = t;
+            if (x < 0) {
+                if (!v->slack || t < v->from_s) v->from_s = t;
+                if (!v->slack || t > v->to_s) v->to_s = t;
+                v->slack = 1;
+            }
+        }
+    }
+}
+
+/* A NaN or infinity in the results is a numerical failure, not a result. */
+static int first_nonfinite(const hd_run_result *r, double *t_at, const char **what)
+{
+    for (int k = 0; k < r->n_samples; k++)
+        for (int c = 0; c < r->ch.n; c++)
+            if (!isfinite(r->series[(size_t)k * r->ch.n + c])) {
+                *t_at = r->series[(size_t)k * r->ch.n], *what = r->ch.name[c];
+                return 1;
+            }
+    for (int k = 0; r->fields && k < r->n_field_samples; k++)
+        for (int c = 0; c < r->n_fields; c++)
+            if (!isfinite(r->fields[(size_t)k * r->n_fields + c])) {
+                *t_at = r->field_t[k], *what = "a rope field (fields.csv)";
+                return 1;
+            }
+    return 0;
+}
+
 static const char *summary_channels[] = {"C1_U_dyn", "C2_U_dyn", "P_U_dyn", "C1_Y", "C2_Y", "P_theta_dyn"};
 
-static cJSON *run_record(const hd_hoist *h, const hd_run_result *r, int fields)
+static cJSON *run_record(const hd_hoist *h, const hd_run_result *r, int fields, const validity *vl)
 {
     cJSON *o = cJSON_CreateObject();
     cJSON_AddStringToObject(o, "hoistdyn_version", HD_VERSION);
@@ -135,29 +187,38 @@ static cJSON *run_record(const hd_hoist *h, const hd_run_result *r, int fields)
     cJSON_AddNumberToObject(sum, "traction_limit", hd_scenario_traction_limit(&h->sc));
     cJSON_AddBoolToObject(sum, "traction_ok", ratio <= hd_scenario_traction_limit(&h->sc));
     cJSON_AddNumberToObject(sum, "min_drum_tension_N", tmin);
+    cJSON *val = cJSON_AddObjectToObject(o, "validity");
+    cJSON_AddBoolToObject(val, "valid", !vl->slack);
+    cJSON_AddStringToObject(val, "rule", "every rope tension >= 0 (the model carries compression; a slack rope is outside it)");
+    cJSON_AddNumberToObject(val, "min_tension_N", vl->min_tension);
+    cJSON_AddStringToObject(val, "min_tension_at", vl->channel ? vl->channel : "");
+    cJSON_AddNumberToObject(val, "min_tension_t_s", vl->t_min);
+    if (vl->slack) {
+        cJSON_AddNumberToObject(val, "invalid_from_s", vl->from_s);
+        cJSON_AddNumberToObject(val, "invalid_to_s", vl->to_s);
+    }
     cJSON *files = cJSON_AddArrayToObject(o, "files");
     cJSON_AddItemToArray(files, cJSON_CreateString("timeseries.csv"));
     if (fields) cJSON_AddItemToArray(files, cJSON_CreateString("fields.csv"));
     return o;
 }
 
-static int write_outputs(const char *dir, const hd_hoist *h, const hd_run_result *r, int fields)
+static int write_outputs(const char *dir, const hd_hoist *h, const hd_run_result *r, int fields, const validity *v)
 {
-    if (make_dirs(dir) != 0) {
-        fprintf(stderr, "hoistdyn: cannot create output folder %s\n", dir);
+    result_folder rf;
+    if (result_begin(&rf, dir, "run") != EXIT_OK) return -1;
+    field_names fn = {h, h->sc.output_points};
+    if (write_csv(&rf, "timeseries.csv", r->n_samples, r->ch.n, r->series, NULL, r->ch.name, NULL, NULL) ||
+        (fields && write_csv(&rf, "fields.csv", r->n_field_samples, r->n_fields, r->fields, r->field_t, NULL,
+                             field_name, &fn)) ||
+        result_write_json(&rf, "run.json", run_record(h, r, fields, v), "run")) {
+        result_fail(&rf);
         return -1;
     }
-    if (write_csv(dir, "timeseries.csv", r->n_samples, r->ch.n, r->series, NULL, r->ch.name, NULL, NULL))
-        return -1;
-    field_names fn = {h, h->sc.output_points};
-    if (fields && write_csv(dir, "fields.csv", r->n_field_samples, r->n_fields, r->fields, r->field_t,
-                            NULL, field_name, &fn))
-        return -1;
-    cJSON *rec = run_record(h, r, fields);
-    return atomic_write_json(dir, "run.json", rec);
+    return result_finish(&rf);
 }
 
-static void print_summary(const hd_hoist *h, const hd_run_result *r, const char *dir)
+static void print_summary(const hd_hoist *h, const hd_run_result *r, const char *dir, const validity *vl)
 {
     printf("hoistdyn %s: %s system, backend %s, N_u = %d, N_y = %d, h = %.3g s\n", HD_VERSION,
            h->tensioned ? "tensioned" : "traditional", r->backend, h->sc.N_u, h->sc.N_y, r->h);
@@ -180,8 +241,11 @@ static void print_summary(const hd_hoist *h, const hd_run_result *r, const char 
     printf("  drum: min rope tension %.4g N, max tension ratio T_tight/T_slack %.4f, traction limit %.4f"
            " (mu = %g, wrap %g deg): %s\n",
            tmin, ratio, limit, h->sc.mu, h->sc.wrap_deg, ratio <= limit ? "no slip" : "THE ROPES SLIP");
-    if (tmin <= 0) printf("  warning: a rope goes slack at the drum (tension %.4g N)\n", tmin);
-    printf("  results in %s/\n", dir);
+    if (vl->slack)
+        printf("  RESULTS NOT VALID from t = %.2f to %.2f s: a rope goes slack (lowest tension %.4g N in %s at t = %.2f s);\n"
+               "  the model has no slack ropes (exit status 3)\n",
+               vl->from_s, vl->to_s, vl->min_tension, vl->channel, vl->t_min);
+    printf("  results in %s/\n", hd_q(dir));
 }
 
 int cmd_run(int argc, char **argv)
@@ -227,6 +291,7 @@ int cmd_run(int argc, char **argv)
         free(j);
         return EXIT_OK;
     }
+    if (check_out_dir("--out", out) != EXIT_OK) return EXIT_USAGE;
     hd_hoist *h = malloc(sizeof *h);
     hd_error err = {0};
     if (!h || hd_hoist_build(h, &sc, 1, &err) != HD_OK) {
@@ -253,8 +318,20 @@ int cmd_run(int argc, char **argv)
         free(h);
         return EXIT_FAILED;
     }
-    rc = write_outputs(out, h, &res, fields) ? EXIT_FAILED : EXIT_OK;
-    if (rc == EXIT_OK && !quiet) print_summary(h, &res, out);
+    double t_bad;
+    const char *what;
+    validity v;
+    find_slack(&res, &v);
+    if (first_nonfinite(&res, &t_bad, &what)) {
+        fprintf(stderr, "hoistdyn: simulation failed: %s is not a finite number at t = %.6g s; nothing written\n", what, t_bad);
+        rc = EXIT_FAILED;
+    } else {
+        rc = write_outputs(out, h, &res, fields, &v) ? EXIT_FAILED : v.slack ? EXIT_INVALID : EXIT_OK;
+    }
+    if (rc != EXIT_FAILED && !quiet) print_summary(h, &res, out, &v);
+    if (rc == EXIT_INVALID)
+        fprintf(stderr, "hoistdyn: a rope goes slack from t = %.2f to %.2f s (tension down to %.4g N in %s): results "
+                        "not valid there (run.json \"validity\")\n", v.from_s, v.to_s, v.min_tension, v.channel);
     hd_run_result_free(&res);
     hd_backend_unload(&br);
     hd_hoist_free(h);

@@ -229,6 +229,7 @@ static int parse_args(int argc, char **argv, sweep_args *a)
         fprintf(stderr, "hoistdyn sweep: --param KEY and --values LIST are required (see hoistdyn sweep --help)\n");
         return EXIT_USAGE;
     }
+    if (check_out_dir("--out", a->out) != EXIT_OK) return EXIT_USAGE;
     return parse_values(a->values_text, a);
 }
 
@@ -523,17 +524,17 @@ static void put_cell(FILE *f, int c, double v)
     else fprintf(f, "%.10g", v);
 }
 
-static int write_csv(const char *dir, const sweep_shared *sh, int n)
+static int write_csv(result_folder *rf, const sweep_shared *sh, int n)
 {
     atomic_file af;
-    if (atomic_open(&af, dir, "sweep.csv")) return -1;
+    if (result_open(rf, &af, "sweep.csv")) return -1;
     for (int c = 0; c < N_COLS; c++) fprintf(af.f, "%s%c", columns[c].name, c + 1 < N_COLS ? ',' : '\n');
     for (int k = 0; k < n; k++)
         for (int c = 0; c < N_COLS; c++) {
             put_cell(af.f, c, sh->row[k].col[c]);
             fputc(c + 1 < N_COLS ? ',' : '\n', af.f);
         }
-    return atomic_commit(&af);
+    return result_commit(rf, &af, "sweep");
 }
 
 static cJSON *columns_json(void)
@@ -548,7 +549,8 @@ static cJSON *columns_json(void)
     return a;
 }
 
-static int write_json(const sweep_args *a, const hd_scenario *base, const sweep_shared *sh, int workers, double wall)
+static int write_json(result_folder *rf, const sweep_args *a, const hd_scenario *base, const sweep_shared *sh, int workers,
+                      double wall)
 {
     cJSON *o = cJSON_CreateObject();
     cJSON_AddStringToObject(o, "hoistdyn_version", HD_VERSION);
@@ -565,7 +567,7 @@ static int write_json(const sweep_args *a, const hd_scenario *base, const sweep_
     cJSON_AddItemToObject(o, "columns", columns_json());
     cJSON *files = cJSON_AddArrayToObject(o, "files");
     cJSON_AddItemToArray(files, cJSON_CreateString("sweep.csv"));
-    return atomic_write_json(a->out, "sweep.json", o);
+    return result_write_json(rf, "sweep.json", o, "sweep");
 }
 
 static void print_table(const sweep_args *a, const sweep_shared *sh, int workers, double wall)
@@ -617,11 +619,14 @@ static int run_and_write(const sweep_args *a, const hd_scenario *base, const hd_
     pool p = {a, sc, sh, 0, hd_wall_time()};
     int workers = run_all(&p), rc = EXIT_OK;
     double wall = hd_wall_time() - p.t0;
+    result_folder rf;   /* sweep.csv and sweep.json, manifest.json last (docs/limits.md) */
     if (report_failure(a, sh) || workers < 0) rc = EXIT_FAILED;
-    else if (make_dirs(a->out) != 0) {
-        fprintf(stderr, "hoistdyn sweep: cannot create output folder %s\n", a->out);
+    else if (result_begin(&rf, a->out, "sweep") != EXIT_OK) {
         rc = EXIT_FAILED;
-    } else if (write_csv(a->out, sh, a->n_values) || write_json(a, base, sh, workers, wall)) {
+    } else if (write_csv(&rf, sh, a->n_values) || write_json(&rf, a, base, sh, workers, wall)) {
+        result_fail(&rf);
+        rc = EXIT_FAILED;
+    } else if (result_finish(&rf)) {
         rc = EXIT_FAILED;
     } else if (!a->quiet) {
         print_table(a, sh, workers, wall);

@@ -35,4 +35,10 @@ void hd_strappend(char *buf, size_t size, const char *fmt, ...)
 #endif
     ;
 
+/* A copy of s that is safe to print inside a message: control characters (newlines, escape
+ * sequences, DEL) are written as \n, \t, \xNN (UTF-8 text is kept), and text past 200 bytes
+ * is cut with "...", so a hostile argument cannot forge or garble lines of output. The copy
+ * is in one of 8 rotating thread-local buffers: use it in the same message, not later. */
+const char *hd_q(const char *s);
+
 #endif

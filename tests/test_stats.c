@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "hd_analyze.h"
+#include "hd_manifest.h"
 #include "hd_rundir.h"
 #include "test_util.h"
 
@@ -230,20 +231,39 @@ static void csv_round_trip(void)
     CHECK(hd_csv_read(path, &t, &err) == HD_EINPUT, "a short row is refused: %s", err.msg);
     remove(path);
     hd_rundir r;
-    CHECK(hd_rundir_load(dir, &r, &err) == HD_EINPUT && strstr(err.msg, "timeseries.csv"),
-          "a folder without timeseries.csv is not a run folder: %s", err.msg);
+    CHECK(hd_rundir_load(dir, &r, &err) == HD_EINPUT && strstr(err.msg, "incomplete"),
+          "a folder without manifest.json is not a (complete) run folder: %s", err.msg);
     CHECK(hd_rundir_load("/nonexistent/run", &r, &err) == HD_EINPUT, "nor a missing folder: %s", err.msg);
     snprintf(path, sizeof path, "%s/timeseries.csv", dir);
     f = fopen(path, "w");
     fputs("t,v,C1_U_dyn\n0,0,0\n0.01,1,0\n0.03,2,0\n", f);
     fclose(f);
+    char rec[300];
+    snprintf(rec, sizeof rec, "%s/run.json", dir);
+    f = fopen(rec, "w");
+    fputs("{\"scenario\": {\"system\": {\"variant\": \"traditional\"}}}\n", f);
+    fclose(f);
+    hd_manifest *m = calloc(1, sizeof *m);
+    snprintf(m->kind, sizeof m->kind, "run");
+    m->n = 2;
+    hd_manifest_entry_of(dir, "timeseries.csv", "run", &m->e[0], &err);
+    hd_manifest_entry_of(dir, "run.json", "run", &m->e[1], &err);
+    hd_manifest_write(dir, m, &err);
     CHECK(hd_rundir_load(dir, &r, &err) == HD_EINPUT && strstr(err.msg, "uniformly"), "an uneven time column is refused: %s", err.msg);
     f = fopen(path, "w");
     fputs("t,v,C1_U_dyn\n0,0,0\n0.01,13.66,0\n0.02,13.66,0\n", f);
     fclose(f);
-    CHECK(hd_rundir_load(dir, &r, &err) == HD_OK && !r.has_record && !r.has_fields && !r.tensioned &&
+    CHECK(hd_rundir_load(dir, &r, &err) == HD_EINPUT && strstr(err.msg, "does not match"),
+          "a time series changed after its manifest was written is refused: %s", err.msg);
+    hd_manifest_entry_of(dir, "timeseries.csv", "run", &m->e[0], &err);
+    hd_manifest_write(dir, m, &err);
+    CHECK(hd_rundir_load(dir, &r, &err) == HD_OK && r.has_record && !r.has_fields && !r.tensioned &&
               fabs(hd_rundir_excitation_freq(&r) - 13.66 / (2 * M_PI * 2.25)) < 1e-12,
-          "a bare time series loads: no run.json (default R_d), no fields, f_e = %.4f Hz", hd_rundir_excitation_freq(&r));
+          "a time series with a minimal run.json loads: default R_d, no fields, f_e = %.4f Hz", hd_rundir_excitation_freq(&r));
+    free(m);
+    remove(rec);
+    snprintf(rec, sizeof rec, "%s/manifest.json", dir);
+    remove(rec);
     hd_rundir_free(&r);
     remove(path);
     rmdir(dir);

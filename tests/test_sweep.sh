@@ -42,9 +42,9 @@ if [ -s list/sweep.json ] && grep -q '"param":[[:space:]]*"pulley.c_p"' list/swe
 else
     fail "sweep.json missing or incomplete"
 fi
-stray=$(find list -mindepth 1 ! -name sweep.csv ! -name sweep.json -printf '%f ')
+stray=$(find list -mindepth 1 ! -name sweep.csv ! -name sweep.json ! -name manifest.json -printf '%f ')
 if [ -z "$stray" ] && [ ! -s err.txt ]; then
-    ok "only sweep.csv and sweep.json written, no temporaries; no progress on a non-terminal"
+    ok "only sweep.csv, sweep.json and manifest.json written, no temporaries; no progress on a non-terminal"
 else
     fail "stray files: '$stray'; stderr '$(first_err)'"
 fi
