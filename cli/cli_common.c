@@ -13,6 +13,18 @@
 #include "hd_manifest.h"
 #include "hd_run.h"
 
+int bad_option(const char *cmd, char **argv, int optind_now, int optopt_now)
+{
+    const char *arg = optind_now > 0 ? argv[optind_now - 1] : "";
+    if (optopt_now && arg[0] == '-' && arg[1] != '-' && !strchr(arg, optopt_now))
+        fprintf(stderr, "hoistdyn %s: unknown option '-%s' (see hoistdyn %s --help)\n", cmd,
+                hd_q((char[2]){(char)optopt_now, 0}), cmd);
+    else
+        fprintf(stderr, "hoistdyn %s: unknown option or missing value: '%s' (see hoistdyn %s --help)\n", cmd, hd_q(arg),
+                cmd);
+    return EXIT_USAGE;
+}
+
 int scenario_args_add_set(scenario_args *a, const char *assignment)
 {
     if (a->n_sets >= MAX_SETS) {
@@ -37,7 +49,7 @@ int scenario_args_load(const scenario_args *a, hd_scenario *sc)
             return EXIT_USAGE;
         }
     if (hd_scenario_validate(sc, &err) != HD_OK) {
-        fprintf(stderr, "hoistdyn: %s%s%s\n", a->file ? a->file : "", a->file ? ": " : "", err.msg);
+        fprintf(stderr, "hoistdyn: %s%s%s\n", a->file ? hd_q(a->file) : "", a->file ? ": " : "", err.msg);
         return EXIT_USAGE;
     }
     return EXIT_OK;
@@ -59,14 +71,14 @@ int backend_args_option(backend_args *b, int opt, const char *arg)
     case 'T':
         b->coupling_tol = strtod(arg, &end);
         if (end == arg || *end || !(b->coupling_tol > 0 && b->coupling_tol < 1e-2)) {
-            fprintf(stderr, "hoistdyn: --coupling-tol expects a number in (0, 0.01) m, got '%s'\n", arg);
+            fprintf(stderr, "hoistdyn: --coupling-tol expects a number in (0, 0.01) m, got '%s'\n", hd_q(arg));
             return -1;
         }
         return 1;
     case 'I': {
         long v = strtol(arg, &end, 10);
         if (end == arg || *end || v < 1 || v > 1000) {
-            fprintf(stderr, "hoistdyn: --coupling-iter expects a whole number from 1 to 1000, got '%s'\n", arg);
+            fprintf(stderr, "hoistdyn: --coupling-iter expects a whole number from 1 to 1000, got '%s'\n", hd_q(arg));
             return -1;
         }
         b->coupling_iter = (int)v;

@@ -18,6 +18,10 @@ typedef struct {
     int n_sets;
 } scenario_args;
 
+/* getopt's own messages echo a bad option raw (control characters and all): commands set
+ * opterr = 0 and call this on '?', which names the option quoted safely. Returns EXIT_USAGE. */
+int bad_option(const char *cmd, char **argv, int optind_now, int optopt_now);
+
 /* Adds a --set assignment; returns 0 or prints an error and returns -1. */
 int scenario_args_add_set(scenario_args *a, const char *assignment);
 

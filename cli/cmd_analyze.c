@@ -78,6 +78,7 @@ static int parse_args(int argc, char **argv, options *op)
     op->cwt_step = 0.1;
     int c;
     double v;
+    opterr = 0;
     while ((c = getopt_long(argc, argv, "c:qh", opts, NULL)) != -1) {
         switch (c) {
         case 'c':
@@ -130,7 +131,7 @@ static int parse_args(int argc, char **argv, options *op)
         case O_VERIFY: op->verify = 1; break;
         case 'q': op->quiet = 1; break;
         case 'h': usage(stdout); return -1;
-        default: usage(stderr); return EXIT_USAGE;
+        default: return bad_option("analyze", argv, optind, optopt);
         }
     }
     if (optind >= argc) {

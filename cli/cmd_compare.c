@@ -173,6 +173,13 @@ int cmd_compare(int argc, char **argv)
     hd_scenario sc;
     int rc = scenario_args_load(&sa, &sc);
     if (rc != EXIT_OK) return rc;
+    hd_scenario finest = sc;   /* the reference run has the most steps (docs/limits.md) */
+    finest.h = sc.h / divisor;
+    hd_error cerr = {0};
+    if (hd_scenario_check_counts(&finest, t_end, &cerr) != HD_OK) {
+        fprintf(stderr, "hoistdyn compare: %s (the reference runs at numerics.h / %g)\n", cerr.msg, divisor);
+        return EXIT_USAGE;
+    }
     int nb = 0;
     if (list) {
         for (char *save = NULL, *tok = strtok_r(list, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {

@@ -170,6 +170,9 @@ static int parse_args(int argc, char **argv, modes_args *a)
         fprintf(stderr, "hoistdyn modes: --at with --along needs --shapes (the shapes are at --at; --along covers the whole trip)\n");
         return EXIT_USAGE;
     }
+    /* before anything is computed: a device or pipe is never renamed over (docs/limits.md) */
+    if (a->csv && check_out_file("--csv", a->csv) != EXIT_OK) return EXIT_USAGE;
+    if ((a->along || a->shapes) && check_out_dir("--out", a->out) != EXIT_OK) return EXIT_USAGE;
     return 0;
 }
 

@@ -260,6 +260,7 @@ int cmd_run(int argc, char **argv)
     scenario_args sa = {0};
     const char *out = "out";
     int print_only = 0, fields = 1, quiet = 0, c;
+    opterr = 0;
     while ((c = getopt_long(argc, argv, "o:s:qhb:", opts, NULL)) != -1) {
         int b = backend_args_option(&ba, c, optarg);
         if (b < 0) return EXIT_USAGE;
@@ -273,12 +274,12 @@ int cmd_run(int argc, char **argv)
         case 'F': fields = 0; break;
         case 'q': quiet = 1; break;
         case 'h': usage(stdout); return EXIT_OK;
-        default: usage(stderr); return EXIT_USAGE;
+        default: return bad_option("run", argv, optind, optopt);
         }
     }
     if (optind < argc) sa.file = argv[optind++];
     if (optind < argc) {
-        fprintf(stderr, "hoistdyn run: unexpected argument '%s' (one scenario file at most)\n", argv[optind]);
+        fprintf(stderr, "hoistdyn run: unexpected argument '%s' (one scenario file at most)\n", hd_q(argv[optind]));
         return EXIT_USAGE;
     }
     hd_scenario sc;

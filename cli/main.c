@@ -41,7 +41,7 @@ int main(int argc, char **argv)
     }
     /* getopt names the program by argv[0] in its messages: "hoistdyn run: ..." */
     static char prog[64];
-    snprintf(prog, sizeof prog, "hoistdyn %s", cmd);
+    snprintf(prog, sizeof prog, "hoistdyn %s", hd_q(cmd));
     argv[1] = prog;
     if (!strcmp(cmd, "run")) return cmd_run(argc - 1, argv + 1);
     if (!strcmp(cmd, "modes")) return cmd_modes(argc - 1, argv + 1);
@@ -49,6 +49,6 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "compare")) return cmd_compare(argc - 1, argv + 1);
     if (!strcmp(cmd, "analyze")) return cmd_analyze(argc - 1, argv + 1);
     if (!strcmp(cmd, "sweep")) return cmd_sweep(argc - 1, argv + 1);
-    fprintf(stderr, "hoistdyn: unknown command '%s' (commands: run, modes, backends, compare, analyze, sweep; see hoistdyn --help)\n", cmd);
+    fprintf(stderr, "hoistdyn: unknown command '%s' (commands: run, modes, backends, compare, analyze, sweep; see hoistdyn --help)\n", hd_q(cmd));
     return EXIT_USAGE;
 }

@@ -47,10 +47,12 @@ static const hd_scenario_key keys[] = {
      .doc = "tensioned: pulley P hangs in the compensating loop; traditional: no pulley, the "
             "compensating rope is lumped onto the conveyances"},
 
-    DBL("rope", "rho", rho, POSITIVE, 9.56, "kg/m", "linear density of one rope"),
-    INT("rope", "count", n_ropes, ATLEAST(1), 4, "parallel ropes acting as one section"),
-    DBL("rope", "E", E, POSITIVE, 1.02e11, "Pa", "Young's modulus of the rope"),
-    DBL("rope", "d", d, POSITIVE, 0.048, "m", "rope diameter; area pi d^2/4 per rope"),
+    /* Ranges of rho, count, E and d: what a rope can be (docs/scenario.md, "Why these
+     * ranges"); beyond them the model's numbers overflow or lose all precision. */
+    DBL("rope", "rho", rho, CLOSED(1e-3, 1e3), 9.56, "kg/m", "linear density of one rope"),
+    INT("rope", "count", n_ropes, CLOSED(1, 100), 4, "parallel ropes acting as one section"),
+    DBL("rope", "E", E, CLOSED(1e8, 1e13), 1.02e11, "Pa", "Young's modulus of the rope"),
+    DBL("rope", "d", d, CLOSED(1e-3, 0.5), 0.048, "m", "rope diameter; area pi d^2/4 per rope"),
     DBL("rope", "c_u", c_u, NONNEG, 2.6, "N s/m^2",
         "longitudinal viscous damping per unit length of the section"),
     DBL("rope", "c_y", c_y, NONNEG, 0.4, "N s/m^2",
@@ -303,8 +305,58 @@ static hd_status check_consistency(const hd_scenario *sc, hd_error *err)
     /* The profile's own message names motion.v_max and says what the travel needs. In the
      * tensioned variant the pulley load F_T + m_p g is positive by the ranges of F_T, m_p, g. */
     hd_profile p;
-    return hd_profile_init(&p, sc->l1_initial - sc->l1_final, sc->v_max, sc->a_max, sc->j_max,
-                           err);
+    hd_status st = hd_profile_init(&p, sc->l1_initial - sc->l1_final, sc->v_max, sc->a_max,
+                                   sc->j_max, err);
+    return st != HD_OK ? st : hd_scenario_check_counts(sc, 0, err);
+}
+
+/* The counts are computed as hd_run.c does, in double, so that no int can overflow there. */
+hd_status hd_scenario_check_counts(const hd_scenario *sc, double t_end, hd_error *err)
+{
+    hd_profile p;
+    hd_status st = hd_profile_init(&p, sc->l1_initial - sc->l1_final, sc->v_max, sc->a_max,
+                                   sc->j_max, err);
+    if (st != HD_OK)
+        return st;
+    int whole = !(t_end > 0);
+    if (whole)
+        t_end = p.t_trip + sc->t_after;
+    double dt_out = 1 / sc->output_rate;
+    double substeps = ceil(dt_out / sc->h - 1e-9), intervals = ceil(t_end / dt_out - 1e-9);
+    double steps = substeps * intervals, t_sim = intervals * dt_out;
+    const char *what = whole ? "the trip and motion.t_after" : "the time asked for";
+    /* an output interval longer than the run samples only its start */
+    if (!(intervals >= 1))
+        return hd_error_set(err, HD_EINPUT,
+                            "key \"output.rate\": expected a number >= %g Hz (at least two samples "
+                            "over the %.4g s simulated: %s), got %g",
+                            1 / t_end, t_end, what, sc->output_rate);
+    if (!(intervals + 1 <= HD_MAX_SAMPLES))
+        return hd_error_set(err, HD_EINPUT,
+                            "%.4g s simulated (%s) at \"output.rate\" = %g Hz is %.4g samples of the "
+                            "time series; at most %d (docs/limits.md): shorten the run or lower "
+                            "output.rate",
+                            t_end, what, sc->output_rate, intervals + 1, HD_MAX_SAMPLES);
+    if (!(steps <= HD_MAX_STEPS))
+        return hd_error_set(err, HD_EINPUT,
+                            "key \"numerics.h\": %g s is %.4g time steps over the %.4g s simulated "
+                            "(%s, output intervals of %g s); at most %.0e (docs/limits.md)",
+                            sc->h, steps, t_sim, what, dt_out, HD_MAX_STEPS);
+    /* at least two rows of rope fields, so that the sampling ratio stays a small integer */
+    double every = fmax(1, round(sc->output_rate / sc->field_rate));
+    if (!(every <= intervals))
+        return hd_error_set(err, HD_EINPUT,
+                            "key \"output.field_rate\": expected a number >= %g Hz (at least two field "
+                            "samples over the %.4g s simulated), got %g",
+                            sc->output_rate / intervals, t_sim, sc->field_rate);
+    double rows = floor(intervals / every) + 1, values = rows * 4 * 3 * sc->output_points;
+    if (!(values <= HD_MAX_FIELD_VALUES))
+        return hd_error_set(err, HD_EINPUT,
+                            "rope fields: %.4g samples x %d points x 4 sections x 3 values = %.4g "
+                            "values; at most %.0e (docs/limits.md): lower output.field_rate or "
+                            "output.points",
+                            rows, sc->output_points, values, HD_MAX_FIELD_VALUES);
+    return HD_OK;
 }
 
 hd_status hd_scenario_validate(const hd_scenario *sc, hd_error *err)

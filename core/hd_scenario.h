@@ -78,6 +78,10 @@ typedef struct {
 /* The paper's base case (MODEL.md section 2) with hoistdyn's numerical defaults. */
 void hd_scenario_default(hd_scenario *sc);
 
+/* Input limits (docs/limits.md): a scenario file is about 2 kB and 2 levels deep. */
+#define HD_SCENARIO_MAX_BYTES (1 << 20)
+#define HD_JSON_MAX_DEPTH 64
+
 /* Reads a JSON scenario file on top of *sc (keys not in the file keep their values).
  * Unknown keys, wrong types, out-of-range values and unreadable files are errors naming the
  * key; on any error *sc is left unchanged. Cross-key consistency is hd_scenario_validate's. */
@@ -91,8 +95,21 @@ hd_status hd_scenario_load_string(hd_scenario *sc, const char *json, const char 
  * or quoted word for system.variant). On error *sc is left unchanged. */
 hd_status hd_scenario_set(hd_scenario *sc, const char *assignment, hd_error *err);
 
-/* Checks ranges and consistency (l1_final < l1_initial, the profile reaches v_max, ...). */
+/* Checks ranges and consistency (l1_final < l1_initial, the profile reaches v_max, ...), and
+ * the counts of hd_scenario_check_counts for the whole trip. */
 hd_status hd_scenario_validate(const hd_scenario *sc, hd_error *err);
+
+/* Limits of one run (docs/limits.md): rows of the time series, time steps, values of the rope
+ * fields. Past them a run would take hours to days or more memory than a machine has, and the
+ * int counts of the run loop would overflow. */
+#define HD_MAX_SAMPLES 2000000
+#define HD_MAX_STEPS 1e9
+#define HD_MAX_FIELD_VALUES 1e8
+
+/* Checks the number of output samples, time steps and field values of a run to t_end (0 or
+ * less: the whole trip plus motion.t_after) against the limits above; HD_EINPUT naming the
+ * key to change. Ranges are hd_scenario_validate's: call this on a valid scenario. */
+hd_status hd_scenario_check_counts(const hd_scenario *sc, double t_end, hd_error *err);
 
 /* Writes the scenario as JSON with every key (the format hd_scenario_load_file reads).
  * Returns a malloc'ed string; the caller frees it. NULL when out of memory. */

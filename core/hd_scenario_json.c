@@ -126,7 +126,7 @@ static hd_status unknown_group(const char *group, const char *origin, hd_error *
         snprintf(hint, sizeof hint, "; did you mean \"%s\": {\"%s\": ...}?", elsewhere->group,
                  elsewhere->name);
     return hd_error_set(err, HD_EINPUT, "%s: unknown group \"%s\" (known groups: %s%s)", origin,
-                        group, list, hint);
+                        hd_q(group), list, hint);
 }
 
 static hd_status unknown_key(const char *group, const char *name, const char *origin,
@@ -146,7 +146,7 @@ static hd_status unknown_key(const char *group, const char *name, const char *or
     if (elsewhere)
         snprintf(hint, sizeof hint, "; \"%s\" is a key of \"%s\"", name, elsewhere->group);
     return hd_error_set(err, HD_EINPUT, "%s: unknown key \"%s.%s\" (known keys in \"%s\": %s%s)",
-                        origin, group, name, group, list, hint);
+                        origin, hd_q(group), hd_q(name), hd_q(group), list, hint);
 }
 
 /* ---- values ------------------------------------------------------------------------------ */
@@ -210,7 +210,7 @@ static hd_status apply_group(hd_scenario *sc, const cJSON *group, const char *or
         describe(group, got, sizeof got);
         return hd_error_set(err, HD_EINPUT,
                             "%s: key \"%s\": expected an object of \"%s\" keys, got %s", origin,
-                            group->string, group->string, got);
+                            hd_q(group->string), hd_q(group->string), got);
     }
     for (const cJSON *item = group->child; item; item = item->next) {
         const hd_scenario_key *key = hd_scenario_key_find(group->string, item->string);
@@ -218,7 +218,7 @@ static hd_status apply_group(hd_scenario *sc, const cJSON *group, const char *or
             return unknown_key(group->string, item->string, origin, err);
         if (repeated(group, item))
             return hd_error_set(err, HD_EINPUT, "%s: key \"%s.%s\" is given twice", origin,
-                                group->string, item->string);
+                                hd_q(group->string), hd_q(item->string));
         double value = 0;
         hd_status st = item_value(key, item, origin, err, &value);
         if (st != HD_OK)
@@ -240,7 +240,7 @@ static hd_status apply_root(hd_scenario *sc, const cJSON *root, const char *orig
     for (const cJSON *group = root->child; group; group = group->next) {
         if (repeated(root, group))
             return hd_error_set(err, HD_EINPUT, "%s: group \"%s\" is given twice", origin,
-                                group->string);
+                                hd_q(group->string));
         if (strcmp(group->string, "description") == 0) {
             if (cJSON_IsString(group))
                 continue;
@@ -279,20 +279,63 @@ static hd_status syntax_error(const char *json, const char *where, const char *o
         return hd_error_set(err, HD_EINPUT,
                             "%s: invalid JSON at line %d, column %ld: unexpected end of input "
                             "(a missing '}', ']' or '\"'?)", origin, line, column);
-    char near[64] = "";
+    char near[160] = "";
     size_t n = strcspn(where, "\r\n");
-    hd_strappend(near, sizeof near, "%.*s%s", (int)(n > 24 ? 24 : n), where, n > 24 ? "..." : "");
+    char piece[32];
+    snprintf(piece, sizeof piece, "%.*s", (int)(n > 24 ? 24 : n), where);
+    hd_strappend(near, sizeof near, "%s%s", hd_q(piece), n > 24 ? "..." : "");
     return hd_error_set(err, HD_EINPUT, "%s: invalid JSON at line %d, column %ld, near \"%s\"",
                         origin, line, column, near);
 }
 
-hd_status hd_scenario_load_string(hd_scenario *sc, const char *json, const char *origin,
+/* What cJSON does not say clearly: nesting deeper than HD_JSON_MAX_DEPTH (cJSON stops at 1000
+ * with a bare failure), and a \u0000 escape, which cJSON decodes into a NUL that silently cuts
+ * the string ("m_p\u0000junk" would read as "m_p"). */
+static hd_status prescan(const char *json, const char *origin, hd_error *err)
+{
+    int depth = 0, in_string = 0, line = 1;
+    const char *line_start = json;
+    for (const char *c = json; *c; c++) {
+        if (*c == '\n') {
+            line++;
+            line_start = c + 1;
+        }
+        if (in_string) {
+            if (*c == '"') {
+                in_string = 0;
+            } else if (*c == '\\' && c[1]) {
+                if (c[1] == 'u' && strncmp(c + 2, "0000", 4) == 0)
+                    return hd_error_set(err, HD_EINPUT,
+                                        "%s: a \\u0000 (NUL) escape in a string at line %d, column "
+                                        "%ld: names and values cannot hold NUL characters",
+                                        origin, line, (long)(c - line_start) + 1);
+                c++;
+            }
+            continue;
+        }
+        if (*c == '"')
+            in_string = 1;
+        else if ((*c == '{' || *c == '[') && ++depth > HD_JSON_MAX_DEPTH)
+            return hd_error_set(err, HD_EINPUT,
+                                "%s: JSON nested deeper than %d levels at line %d, column %ld (a "
+                                "scenario has 2: groups of keys)",
+                                origin, HD_JSON_MAX_DEPTH, line, (long)(c - line_start) + 1);
+        else if (*c == '}' || *c == ']')
+            depth--;
+    }
+    return HD_OK;
+}
+
+hd_status hd_scenario_load_string(hd_scenario *sc, const char *json, const char *origin_raw,
                                   hd_error *err)
 {
-    if (!origin)
-        origin = "scenario";
+    char origin[1024];
+    snprintf(origin, sizeof origin, "%s", origin_raw ? hd_q(origin_raw) : "scenario");
     if (!json)
         return hd_error_set(err, HD_EINPUT, "%s: no JSON text", origin);
+    hd_status pre = prescan(json, origin, err);
+    if (pre != HD_OK)
+        return pre;
     const char *end = NULL;
     cJSON *root = cJSON_ParseWithOpts(json, &end, 1);
     if (!root)
@@ -305,46 +348,57 @@ hd_status hd_scenario_load_string(hd_scenario *sc, const char *json, const char 
     return st;
 }
 
-/* Reads a whole file into a NUL-terminated malloc'ed string. */
+/* Reads a whole file, at most HD_SCENARIO_MAX_BYTES, into a NUL-terminated malloc'ed string:
+ * a device such as /dev/zero or a huge file is refused, not read until memory runs out. */
 static hd_status read_file(const char *path, char **text, hd_error *err)
 {
     FILE *f = fopen(path, "rb");
     if (!f)
-        return hd_error_set(err, HD_EINPUT, "cannot read scenario file \"%s\": %s", path,
+        return hd_error_set(err, HD_EINPUT, "cannot read scenario file \"%s\": %s", hd_q(path),
                             strerror(errno));
-    size_t len = 0, cap = 4096;
+    size_t cap = 4096, len = 0;
     char *buf = malloc(cap);
-    int read_errno = 0;
+    int read_errno = 0, too_big = 0;
     while (buf) {
+        if (len + 1 == cap) {
+            if (cap > HD_SCENARIO_MAX_BYTES) {
+                too_big = 1;
+                break;
+            }
+            char *bigger = realloc(buf, cap * 2);
+            if (!bigger) {
+                free(buf);
+                buf = NULL;
+                break;
+            }
+            buf = bigger;
+            cap *= 2;
+        }
         size_t got = fread(buf + len, 1, cap - len - 1, f);
         len += got;
         if (got == 0 || ferror(f)) {
             read_errno = ferror(f) ? errno : 0;
             break;
         }
-        if (cap - len - 1 == 0) {
-            char *bigger = realloc(buf, cap * 2);
-            if (!bigger) {
-                free(buf);
-                buf = NULL;
-            } else {
-                buf = bigger;
-                cap *= 2;
-            }
-        }
     }
     fclose(f);
     if (!buf)
-        return hd_error_set(err, HD_ESYSTEM, "out of memory reading \"%s\"", path);
+        return hd_error_set(err, HD_ESYSTEM, "out of memory reading \"%s\"", hd_q(path));
+    if (too_big || len > HD_SCENARIO_MAX_BYTES) {
+        free(buf);
+        return hd_error_set(err, HD_EINPUT, "scenario file \"%s\": larger than %d bytes "
+                            "(docs/limits.md; a scenario is about 2 kB)", hd_q(path),
+                            HD_SCENARIO_MAX_BYTES);
+    }
     if (read_errno) {
         free(buf);
-        return hd_error_set(err, HD_EINPUT, "cannot read scenario file \"%s\": %s", path,
+        return hd_error_set(err, HD_EINPUT, "cannot read scenario file \"%s\": %s", hd_q(path),
                             strerror(read_errno));
     }
     buf[len] = '\0';
     if (strlen(buf) != len) {
         free(buf);
-        return hd_error_set(err, HD_EINPUT, "%s: not a text file (contains a NUL byte)", path);
+        return hd_error_set(err, HD_EINPUT, "%s: not a text file (contains a NUL byte)", hd_q(path));
     }
     *text = buf;
     return HD_OK;
@@ -415,7 +469,7 @@ static hd_status split_key(const char *key_text, char **group, char **name, hd_e
         if (k)
             snprintf(hint, sizeof hint, "; did you mean \"%s.%s\"?", k->group, k->name);
         return hd_error_set(err, HD_EINPUT, "--set: key \"%s\" is not of the form "
-                            "group.name%s", key_text, hint);
+                            "group.name%s", hd_q(key_text), hint);
     }
     *group = trimmed_copy(key_text, (size_t)(dot - key_text));
     *name = trimmed_copy(dot + 1, strlen(dot + 1));
@@ -440,6 +494,9 @@ static hd_status set_key(hd_scenario *sc, const char *key_text, const char *valu
     free(name);
     if (st != HD_OK)
         return st;
+    st = prescan(value_text, "--set", err);
+    if (st != HD_OK)
+        return st;
     cJSON *item = value_item(key, value_text);
     if (!item)
         return hd_error_set(err, HD_ESYSTEM, "--set: out of memory");
@@ -456,7 +513,7 @@ hd_status hd_scenario_set(hd_scenario *sc, const char *assignment, hd_error *err
     const char *eq = assignment ? strchr(assignment, '=') : NULL;
     if (!eq)
         return hd_error_set(err, HD_EINPUT, "--set: expected \"group.name=value\", got \"%s\"",
-                            assignment ? assignment : "");
+                            hd_q(assignment ? assignment : ""));
     char *key_text = trimmed_copy(assignment, (size_t)(eq - assignment));
     char *value_text = trimmed_copy(eq + 1, strlen(eq + 1));
     hd_status st = (key_text && value_text)
