@@ -46,3 +46,7 @@ target_link_libraries(test_traditional hd_fixtures hd_ref hoistdyn_core)
 add_test(NAME traditional COMMAND test_traditional $<TARGET_FILE:hoistdyn>)
 hd_test(resonance)
 add_test(NAME sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.sh $<TARGET_FILE:hoistdyn>)
+# issue 11: one regression check per defect (docs/limits.md), and kill -9 at random moments
+add_executable(reseal reseal.c)
+target_link_libraries(reseal hoistdyn_analysis)
+add_test(NAME robust COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_robust.sh $<TARGET_FILE:hoistdyn> $<TARGET_FILE:reseal>)

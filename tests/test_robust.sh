@@ -1,0 +1,182 @@
+#!/usr/bin/env bash
+# Regression checks of issue 11, one or more per defect (the numbers are the issue's): hostile
+# input refused with exit 2 before anything runs, result folders that are complete or refused,
+# limits with clear messages. Each check was seen to fail on the code before its fix.
+# Usage: test_robust.sh /path/to/hoistdyn /path/to/reseal     Needs bash, coreutils, grep.
+set -u
+
+# shellcheck source=harness.sh
+. "$(dirname "$0")/harness.sh"
+RESEAL=${2:?usage: $0 hoistdyn reseal}
+first_err() { head -n 1 "$tmp/err.txt"; }
+# a trip of a few seconds on a coarse output grid
+S=(--set geometry.l1_final=845 --set motion.v_max=2 --set output.points=5)
+
+# expect_refused NAME NEEDLE DIR ARGS...: exit 2, NEEDLE on stderr, DIR not created
+expect_refused() {
+    local what=$1 needle=$2 dir=$3
+    shift 3
+    run "$@"
+    local why=""
+    [ $rc -eq 2 ] || why="exit $rc, expected 2"
+    grep -qF -- "$needle" err.txt || why="${why:+$why; }stderr does not say '$needle'"
+    [ -n "$dir" ] && [ -e "$dir" ] && why="${why:+$why; }$dir was created"
+    if [ -z "$why" ]; then ok "$what -> $(first_err)"; else fail "$what: $why; stderr '$(first_err)'"; fi
+}
+
+# a pid that is surely not running, for "stale" temporaries
+dead_pid() {
+    local p=4000000
+    while kill -0 $p 2>/dev/null; do p=$((p + 1)); done
+    echo $p
+}
+
+# a complete run and its analysis to start from
+run run "${S[@]}" --out base -q
+[ $rc -eq 0 ] || fail "the base run: exit $rc, $(first_err)"
+cp -a base baserun    # the run alone
+run analyze base -q
+[ $rc -eq 0 ] || fail "the base analysis: exit $rc, $(first_err)"
+fresh() { rm -rf "$1"; cp -a "${2:-base}" "$1"; }
+
+# ---- defect 1: atomic writers rename only over regular files --------------------------------
+mkfifo pipe
+run modes --at 10 --csv pipe
+if [ $rc -eq 2 ] && [ -p pipe ] && grep -q "pipe" err.txt; then ok "defect 1: modes --csv PIPE refused, the pipe left alone -> $(first_err)"
+else fail "defect 1: modes --csv PIPE: exit $rc, pipe still a pipe: $([ -p pipe ] && echo yes || echo no)"; fi
+fresh d1 baserun
+echo precious >victim
+ln -s "$tmp/victim" d1/markers.csv
+run analyze d1 -q
+if [ $rc -eq 1 ] && [ -L d1/markers.csv ] && [ "$(cat victim)" = precious ]; then ok "defect 1: a link in the folder is not replaced (exit 1) -> $(first_err)"
+else fail "defect 1: analyze over a link: exit $rc, link kept: $([ -L d1/markers.csv ] && echo yes || echo no)"; fi
+
+# ---- defect 2: NaN in the t column of fields.csv -----------------------------------------
+fresh d2
+sed -i '3s/^[^,]*,/nan,/' d2/fields.csv
+"$RESEAL" d2 2>/dev/null
+run analyze d2 -q
+if [ $rc -eq 2 ] && grep -q "fields.csv:3" err.txt; then ok "defect 2: nan time in fields.csv refused -> $(first_err)"
+else fail "defect 2: nan time in fields.csv: exit $rc, $(first_err)"; fi
+
+# ---- defects 3 and 4: counts that overflowed, checked before anything runs ----------------
+expect_refused "defect 3: numerics.h = 1e-12" "numerics.h" d3 run "${S[@]}" --set numerics.h=1e-12 --out d3
+expect_refused "defect 3: output rates of 1e-300 Hz" "output.rate" d3 run "${S[@]}" --set output.rate=1e-300 --set output.field_rate=1e-300 --out d3
+expect_refused "defect 3: output.field_rate of 1e-300 Hz" "output.field_rate" d3 run "${S[@]}" --set output.field_rate=1e-300 --out d3
+expect_refused "defect 4: motion.t_after = 3e7" "samples" d4 run "${S[@]}" --set motion.t_after=3e7 --out d4
+expect_refused "defect 4: a tiny motion.v_max" "samples" d4 run --set motion.v_max=1e-6 --set motion.a_max=1e-6 --out d4
+expect_refused "defect 4: compare --t-end 1e9" "samples" "" compare --t-end 1e9
+
+# ---- defect 6: result folders are whole --------------------------------------------------
+rm -rf d6; mkdir d6; mkdir d6/fields.csv   # writing fields.csv fails after timeseries.csv
+run run "${S[@]}" --out d6 -q
+left=$(find d6 -mindepth 1 ! -path d6/fields.csv -printf '%f ')
+if [ $rc -eq 1 ] && [ -z "$left" ]; then ok "defect 6: a run failing while writing leaves nothing (not timeseries.csv) -> $(first_err)"
+else fail "defect 6: failed run: exit $rc, left '$left'"; fi
+rm -rf d6f
+( trap '' XFSZ; ulimit -f 200; "$B" run "${S[@]}" --out d6f -q ) >out.txt 2>err.txt; rc=$?
+if [ $rc -eq 1 ] && [ ! -e d6f ]; then ok "defect 6: a file size limit (as a full disk) while writing: exit 1, no folder -> $(first_err)"
+else fail "defect 6: full disk: exit $rc, left '$(ls -A d6f 2>/dev/null | tr '\n' ' ')'"; fi
+fresh d6a baserun
+mkdir d6a/envelope.csv   # the analysis fails after writing the spectra and scalograms
+run analyze d6a -q
+n_an=$(ls d6a | grep -c -E '^(spectrum|cwt)_')
+"$B" analyze --verify d6a >out.txt 2>&1; vrc=$?
+if [ $rc -eq 1 ] && [ "$n_an" -eq 0 ] && [ $vrc -eq 0 ] && grep -q "(0 of its analysis)" out.txt; then
+    ok "defect 6: an analysis failing while writing leaves the run complete and no analysis files"
+else fail "defect 6: failed analysis: exit $rc, $n_an analysis files left, verify exit $vrc: $(head -n1 out.txt)"; fi
+# a traditional run cut short over a tensioned one: the folder is incomplete, never "tensioned"
+fresh d6m
+run run "${S[@]}" --set system.variant=traditional --out trad -q
+cp trad/timeseries.csv d6m/timeseries.csv
+run analyze d6m -q
+if [ $rc -eq 2 ] && grep -q "timeseries.csv does not match" err.txt; then ok "defect 6: a mixed folder is refused -> $(first_err)"
+else fail "defect 6: mixed folder: exit $rc, $(first_err)"; fi
+rm -rf d6b; mkdir d6b; mkdir d6b/run.json   # the new run fails at its last file
+cp base/timeseries.csv base/fields.csv base/manifest.json d6b/
+run run "${S[@]}" --set system.variant=traditional --out d6b -q
+"$B" analyze --verify d6b >/dev/null 2>err.txt; vrc=$?
+if [ $rc -eq 1 ] && [ $vrc -eq 2 ] && [ ! -e d6b/manifest.json ]; then ok "defect 6: an earlier result is not mixed with a failed new one -> $(first_err)"
+else fail "defect 6: earlier result: run exit $rc, verify exit $vrc"; fi
+fresh d6s
+pid=$(dead_pid)
+touch "d6s/.timeseries.csv.tmp.$pid" "d6s/.manifest.json.tmp.$pid" "d6s/.spectrum_x.csv.tmp.$$"
+run run "${S[@]}" --out d6s -q
+if [ $rc -eq 0 ] && [ ! -e "d6s/.timeseries.csv.tmp.$pid" ] && [ ! -e "d6s/.manifest.json.tmp.$pid" ] && [ -e "d6s/.spectrum_x.csv.tmp.$$" ]; then
+    ok "defect 6: temporaries of dead writers removed, a live one's kept"
+else fail "defect 6: stale temporaries: exit $rc, left: $(ls -A d6s | grep tmp | tr '\n' ' ')"; fi
+run run "${S[@]}" --no-fields --out d6s -q
+if [ $rc -eq 0 ] && [ ! -e d6s/fields.csv ] && [ ! -e d6s/analysis.json ]; then ok "defect 6: a new run removes the files of the earlier result (fields.csv, analysis)"
+else fail "defect 6: earlier files kept: $(ls d6s | tr '\n' ' ')"; fi
+
+# ---- defect 7: NaN data and a time series cut short -----------------------------------------
+fresh d7
+sed -i '5s/,[^,]*$/,nan/' d7/timeseries.csv
+"$RESEAL" d7 2>/dev/null
+run analyze d7 -q
+if [ $rc -eq 2 ] && grep -q "timeseries.csv:5" err.txt; then ok "defect 7: nan in a data column refused -> $(first_err)"
+else fail "defect 7: nan data: exit $rc, $(first_err)"; fi
+fresh d7c
+head -n 100 base/timeseries.csv >d7c/timeseries.csv
+run analyze d7c -q
+if [ $rc -eq 2 ] && grep -q "does not match" err.txt; then ok "defect 7: a time series cut short fails its manifest -> $(first_err)"
+else fail "defect 7: cut short: exit $rc, $(first_err)"; fi
+"$RESEAL" d7c 2>/dev/null
+run analyze d7c -q
+if [ $rc -eq 2 ] && grep -q "run.json" err.txt; then ok "defect 7: and, resealed, against run.json's simulated time -> $(first_err)"
+else fail "defect 7: cut short and resealed: exit $rc, $(first_err)"; fi
+
+# ---- defect 8: long paths ----------------------------------------------------------------
+long=$tmp/$(printf 'd%.0s' $(seq 1 200))
+for _ in $(seq 1 19); do long=$long/$(printf 'e%.0s' $(seq 1 200)); done
+expect_refused "defect 8: --out of $(printf %s "$long" | wc -c) bytes" "--out" "" run "${S[@]}" --out "$long"
+if [ -z "$(find "$tmp" -name 'timeserie' -o -name 'fields.cs')" ]; then ok "defect 8: no truncated file names written"
+else fail "defect 8: truncated names written"; fi
+
+# ---- defect 9: the output folder checked first -------------------------------------------
+expect_refused 'defect 9: --out ""' "--out" "" run "${S[@]}" --out ""
+touch afile
+expect_refused "defect 9: --out under a file, before the simulation" "--out" "" run --out afile/x
+[ -s out.txt ] && fail "defect 9: the simulation ran before --out was refused"
+
+# ---- defect 12: what messages echo -------------------------------------------------------
+run run --set $'pul\x1b[2Jley.m_p=5' --out d12
+if [ $rc -eq 2 ] && ! grep -q $'\x1b' err.txt && grep -qF 'pul\x1b' err.txt; then ok "defect 12: an escape in a key is quoted -> $(first_err)"
+else fail "defect 12: escape echoed raw: exit $rc"; fi
+run $'ru\nn'
+if [ $rc -eq 2 ] && [ "$(wc -l <err.txt)" -eq 1 ]; then ok "defect 12: a newline in a command stays on one line -> $(first_err)"
+else fail "defect 12: command with a newline: exit $rc, $(wc -l <err.txt) lines"; fi
+run run $'--o\x07ut' x
+if [ $rc -eq 2 ] && ! grep -q $'\x07' err.txt; then ok "defect 12: a control character in an option is quoted -> $(first_err)"
+else fail "defect 12: option echoed raw: exit $rc"; fi
+expect_refused "defect 12: rope.count = 2147483648" "1..100" d12 run --set rope.count=2147483648 --out d12
+python_free_deep=$(printf '[%.0s' $(seq 1 1100))$(printf ']%.0s' $(seq 1 1100))
+printf '%s' "$python_free_deep" >deep.json
+expect_refused "defect 12: JSON 1100 levels deep" "nested deeper than 64 levels" d12 run deep.json --out d12
+
+# ---- defect 13: input read whole -----------------------------------------------------------
+run_t() { timeout 20 "$B" "$@" >"$tmp/out.txt" 2>"$tmp/err.txt"; rc=$?; }
+run_t run /dev/zero --out d13
+if [ $rc -eq 2 ] && grep -q "larger than" err.txt; then ok "defect 13: run /dev/zero refused -> $(first_err)"
+else fail "defect 13: run /dev/zero: exit $rc, $(first_err)"; fi
+fresh d13a
+run_t analyze d13a --channel $'C1_U_dyn/../x'
+[ $rc -eq 2 ] && ok "defect 13: a channel name is not a path -> $(first_err)" || fail "defect 13: channel path: exit $rc"
+
+# ---- defect 14: NUL escapes --------------------------------------------------------------
+printf '{"pulley": {"m_p\\u0000junk": 5}}' >nul.json
+expect_refused "defect 14: a \\u0000 in a key" "NUL" d14 run nul.json --out d14
+expect_refused "defect 14: a \\u0000 in a --set value" "NUL" d14 run --set 'system.variant="tensioned\u0000x"' --out d14
+
+# ---- defect 15: meaningless values and slack ropes ----------------------------------------
+expect_refused "defect 15: rope.E = 1e-300" "rope.E" d15 run "${S[@]}" --set rope.E=1e-300 --out d15
+expect_refused "defect 15: rope.d = 1e-300" "rope.d" d15 run "${S[@]}" --set rope.d=1e-300 --out d15
+run run "${S[@]}" --set motion.v_max=4 --set motion.a_max=30 --out d15
+if [ $rc -eq 3 ] && grep -q '"valid":[[:space:]]*false' d15/run.json && grep -q '"invalid_from_s"' d15/run.json &&
+   grep -q "NOT VALID from t = " out.txt; then
+    ok "defect 15: a slack rope: exit 3, the interval in the summary and run.json -> $(grep "NOT VALID" out.txt)"
+else fail "defect 15: slack rope: exit $rc, $(grep -c valid d15/run.json 2>/dev/null) validity lines"; fi
+if grep -q '"valid":[[:space:]]*true' base/run.json; then ok "defect 15: a run without slack says valid"
+else fail "defect 15: base run.json has no validity"; fi
+
+finish
