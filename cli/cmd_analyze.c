@@ -35,7 +35,8 @@ static void usage(FILE *f)
             "      --trend-window S   width of the moving average [s] (5)\n"
             "      --cwt-step S       time step of the rows of cwt_<channel>.csv [s] (0.1; 0: every sample)\n"
             "      --verify           only check that RUN_DIR is a complete result (its manifest.json\n"
-            "                         matches every file) and exit: 0 complete, 2 not\n"
+            "                         matches every file; a run or a sweep folder) and exit:\n"
+            "                         0 complete, 2 not\n"
             "  -q, --quiet            no summary on stdout\n"
             "  -h, --help             this text\n\n"
             "RUN_DIR must be a complete run (manifest.json written last by hoistdyn run, every file\n"
@@ -419,13 +420,13 @@ int cmd_analyze(int argc, char **argv)
         fprintf(stderr, "hoistdyn analyze: RUN_DIR: expected a path of at most %d bytes, got %zu\n", HD_OUT_MAX, strlen(op.dir));
         return EXIT_USAGE;
     }
-    if (hd_rundir_load(op.dir, &r, &err) != HD_OK) {
-        fprintf(stderr, "hoistdyn analyze: %s\n", err.msg);
-        return err.status == HD_EINPUT ? EXIT_USAGE : EXIT_FAILED;
-    }
-    if (op.verify) {
+    if (op.verify) {   /* any result folder: a run (also read as one), a sweep */
         hd_manifest *m = malloc(sizeof *m);
         rc = m && hd_manifest_verify(op.dir, m, &err) == HD_OK ? EXIT_OK : EXIT_USAGE;
+        if (rc == EXIT_OK && strcmp(m->kind, "run") == 0) {
+            if (hd_rundir_load(op.dir, &r, &err) != HD_OK) rc = err.status == HD_EINPUT ? EXIT_USAGE : EXIT_FAILED;
+            else hd_rundir_free(&r);
+        }
         if (rc == EXIT_OK && !op.quiet) {
             int na = 0;
             for (int k = 0; k < m->n; k++) na += strcmp(m->e[k].part, "analysis") == 0;
@@ -434,8 +435,11 @@ int cmd_analyze(int argc, char **argv)
             fprintf(stderr, "hoistdyn analyze: %s\n", m ? err.msg : "out of memory");
         }
         free(m);
-        hd_rundir_free(&r);
         return rc;
+    }
+    if (hd_rundir_load(op.dir, &r, &err) != HD_OK) {
+        fprintf(stderr, "hoistdyn analyze: %s\n", err.msg);
+        return err.status == HD_EINPUT ? EXIT_USAGE : EXIT_FAILED;
     }
     if ((rc = check_channels(&op, &r)) != EXIT_OK) {
         hd_rundir_free(&r);

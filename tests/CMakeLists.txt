@@ -50,3 +50,6 @@ add_test(NAME sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.sh $<TAR
 add_executable(reseal reseal.c)
 target_link_libraries(reseal hoistdyn_analysis)
 add_test(NAME robust COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_robust.sh $<TARGET_FILE:hoistdyn> $<TARGET_FILE:reseal>)
+# kill -9 at random moments: 25 times each here; `bash tests/test_kill.sh build/cli/hoistdyn`
+# runs the full 100 each (docs/limits.md)
+add_test(NAME kill9 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_kill.sh $<TARGET_FILE:hoistdyn> 25 25 25)
