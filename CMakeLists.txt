@@ -10,6 +10,7 @@ endif()
 
 option(HD_WERROR "Treat compiler warnings as errors" OFF)
 option(HD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HD_FUZZ "Build the libFuzzer targets of fuzz/ (needs clang; scripts/fuzz.sh)" OFF)
 
 add_compile_options(-Wall -Wextra -Wshadow -Wno-unused-parameter
                     $<$<COMPILE_LANGUAGE:C>:-Wstrict-prototypes>
@@ -19,6 +20,13 @@ if(HD_WERROR)
 endif()
 if(HD_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(HD_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HD_FUZZ needs clang (cmake -DCMAKE_C_COMPILER=clang)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_definitions(_XOPEN_SOURCE=700 HD_VERSION="${PROJECT_VERSION}")
@@ -43,6 +51,10 @@ add_subdirectory(ode_plugin)
 add_subdirectory(bullet_plugin)
 add_subdirectory(analysis)
 add_subdirectory(cli)
+
+if(HD_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

@@ -4,11 +4,12 @@
 #               its analysis (spectra, wavelet scalograms, envelopes, dangerous sections) and plots
 #   make test   the test suite, then once more under AddressSanitizer + UBSan
 #   make bench  the speed and accuracy benchmark tables
+#   make fuzz   the fuzz targets, 1e6 executions each (scripts/fuzz.sh; make test runs 15 s each)
 JOBS ?= 2
 BUILD ?= build
 ASAN_BUILD ?= build-asan
 
-.PHONY: all deps build run test test-asan test-no-engines bench studies clean
+.PHONY: all deps build run test test-asan test-no-engines test-fuzz fuzz bench studies clean
 
 all: build
 
@@ -31,6 +32,14 @@ test: build
 	cd $(BUILD) && ctest --output-on-failure
 	$(MAKE) test-asan
 	$(MAKE) test-no-engines
+	$(MAKE) test-fuzz
+
+# A short run of every fuzz target (skipped without clang); `make fuzz` is the long one.
+test-fuzz: deps
+	JOBS=$(JOBS) bash scripts/fuzz.sh short
+
+fuzz: deps
+	JOBS=$(JOBS) bash scripts/fuzz.sh long $(FUZZ_RUNS)
 
 # As on a machine without the engines' -dev packages: plugins skipped, everything else passes.
 test-no-engines: deps
@@ -54,4 +63,4 @@ studies: build
 	bash scripts/paper_studies.sh
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD) build-no-engines
+	rm -rf $(BUILD) $(ASAN_BUILD) build-no-engines build-fuzz

@@ -157,6 +157,9 @@ hd_status hd_csv_read_stream(FILE *f, const char *origin, hd_csv *t, hd_error *e
         t->nrow++;
     }
     if (ferror(f)) st = hd_error_set(err, HD_ESYSTEM, "%s: read error: %s", path, strerror(errno));
+    /* found by fuzzing: a header alone left data NULL, and every reader's data + column was
+     * undefined behaviour */
+    else if (t->nrow == 0) st = hd_error_set(err, HD_EINPUT, "%s: no data rows after the header", path);
 done:
     free(line);
     if (st != HD_OK) hd_csv_free(t);

@@ -21,8 +21,8 @@ typedef struct {
 } hd_csv;
 
 /* Reads path into *t (zeroed first). A missing or unreadable file is HD_EINPUT, a row with
- * the wrong number of fields, a field that is not a finite number, or a table past the limits
- * above is HD_EINPUT naming the line. */
+ * the wrong number of fields, a field that is not a finite number, a header without rows, or a
+ * table past the limits above is HD_EINPUT naming the line. */
 hd_status hd_csv_read(const char *path, hd_csv *t, hd_error *err);
 /* The same from an open stream; origin names it in messages. */
 hd_status hd_csv_read_stream(FILE *f, const char *origin, hd_csv *t, hd_error *err);

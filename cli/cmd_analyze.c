@@ -147,6 +147,12 @@ static int parse_args(int argc, char **argv, options *op)
     return EXIT_OK;
 }
 
+int cmd_analyze_parse(int argc, char **argv)
+{
+    options op;
+    return parse_args(argc, argv, &op);
+}
+
 /* ---- CSV outputs ----------------------------------------------------------------------- */
 
 static int write_spectrum(result_folder *rf, const char *ch, const hd_channel_analysis *a)

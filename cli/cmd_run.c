@@ -248,32 +248,33 @@ static void print_summary(const hd_hoist *h, const hd_run_result *r, const char 
     printf("  results in %s/\n", hd_q(dir));
 }
 
-int cmd_run(int argc, char **argv)
+int cmd_run_parse(int argc, char **argv, run_options *o)
 {
     static const struct option opts[] = {
         {"out", required_argument, NULL, 'o'},   {"set", required_argument, NULL, 's'},
         {"print-scenario", no_argument, NULL, 'P'}, {"no-fields", no_argument, NULL, 'F'},
         {"quiet", no_argument, NULL, 'q'},       {"help", no_argument, NULL, 'h'},
         BACKEND_OPTIONS,                         {NULL, 0, NULL, 0}};
-    backend_args ba;
-    backend_args_default(&ba);
+    memset(o, 0, sizeof *o);
+    backend_args_default(&o->ba);
     scenario_args sa = {0};
-    const char *out = "out";
-    int print_only = 0, fields = 1, quiet = 0, c;
+    o->out = "out";
+    o->fields = 1;
+    int c;
     opterr = 0;
     while ((c = getopt_long(argc, argv, "o:s:qhb:", opts, NULL)) != -1) {
-        int b = backend_args_option(&ba, c, optarg);
+        int b = backend_args_option(&o->ba, c, optarg);
         if (b < 0) return EXIT_USAGE;
         if (b > 0) continue;
         switch (c) {
-        case 'o': out = optarg; break;
+        case 'o': o->out = optarg; break;
         case 's':
             if (scenario_args_add_set(&sa, optarg)) return EXIT_USAGE;
             break;
-        case 'P': print_only = 1; break;
-        case 'F': fields = 0; break;
-        case 'q': quiet = 1; break;
-        case 'h': usage(stdout); return EXIT_OK;
+        case 'P': o->print_only = 1; break;
+        case 'F': o->fields = 0; break;
+        case 'q': o->quiet = 1; break;
+        case 'h': usage(stdout); return -1;
         default: return bad_option("run", argv, optind, optopt);
         }
     }
@@ -282,17 +283,28 @@ int cmd_run(int argc, char **argv)
         fprintf(stderr, "hoistdyn run: unexpected argument '%s' (one scenario file at most)\n", hd_q(argv[optind]));
         return EXIT_USAGE;
     }
-    hd_scenario sc;
-    int rc = scenario_args_load(&sa, &sc);
+    int rc = scenario_args_load(&sa, &o->sc);
     if (rc != EXIT_OK) return rc;
-    if (print_only) {
-        char *j = hd_scenario_to_json(&sc);
+    if (!o->print_only && check_out_dir("--out", o->out) != EXIT_OK) return EXIT_USAGE;
+    return EXIT_OK;
+}
+
+int cmd_run(int argc, char **argv)
+{
+    run_options o;
+    int rc = cmd_run_parse(argc, argv, &o);
+    if (rc != EXIT_OK) return rc < 0 ? EXIT_OK : rc;
+    if (o.print_only) {
+        char *j = hd_scenario_to_json(&o.sc);
         if (!j) return EXIT_FAILED;
         puts(j);
         free(j);
         return EXIT_OK;
     }
-    if (check_out_dir("--out", out) != EXIT_OK) return EXIT_USAGE;
+    const hd_scenario sc = o.sc;
+    const backend_args ba = o.ba;
+    const char *out = o.out;
+    int fields = o.fields, quiet = o.quiet;
     hd_hoist *h = malloc(sizeof *h);
     hd_error err = {0};
     if (!h || hd_hoist_build(h, &sc, 1, &err) != HD_OK) {

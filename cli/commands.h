@@ -3,6 +3,19 @@
 #define COMMANDS_H
 
 int cmd_run(int argc, char **argv);
+
+/* The argument handling of run and analyze on their own (the command-line fuzz target calls
+ * them): every check of the options, the scenario and the output folder, nothing written.
+ * EXIT_OK, EXIT_USAGE, or -1 after --help. optind must be reset (0) before each call. */
+#include "cli_common.h"
+typedef struct {
+    backend_args ba;
+    hd_scenario sc;
+    const char *out;
+    int fields, quiet, print_only;
+} run_options;
+int cmd_run_parse(int argc, char **argv, run_options *o);
+int cmd_analyze_parse(int argc, char **argv);
 int cmd_modes(int argc, char **argv);
 int cmd_backends(int argc, char **argv);
 int cmd_compare(int argc, char **argv);

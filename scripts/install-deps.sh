@@ -12,6 +12,7 @@ packages=(
   libode-dev                         # ODE backend plugin (optional: skipped when absent)
   libbullet-dev                      # Bullet backend plugins (optional: skipped when absent)
   gnuplot-nox                        # plots of a run (optional at run time)
+  clang libclang-rt-14-dev           # libFuzzer for the fuzz targets (scripts/fuzz.sh)
 )
 
 missing=()

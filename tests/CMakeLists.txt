@@ -53,3 +53,11 @@ add_test(NAME robust COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_robust.sh $<T
 # kill -9 at random moments: 25 times each here; `bash tests/test_kill.sh build/cli/hoistdyn`
 # runs the full 100 each (docs/limits.md)
 add_test(NAME kill9 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_kill.sh $<TARGET_FILE:hoistdyn> 25 25 25)
+# the fuzz targets replayed on their seed corpus and on every input that once crashed them
+foreach(t scenario set csv cli)
+  add_executable(replay_${t} ${CMAKE_SOURCE_DIR}/fuzz/fuzz_${t}.c ${CMAKE_SOURCE_DIR}/fuzz/replay.c)
+  target_include_directories(replay_${t} PRIVATE ${CMAKE_SOURCE_DIR}/fuzz)
+  target_link_libraries(replay_${t} hoistdyn_cli)
+  file(GLOB inputs ${CMAKE_SOURCE_DIR}/fuzz/corpus/${t}/* ${CMAKE_SOURCE_DIR}/fuzz/regressions/${t}/*)
+  add_test(NAME fuzz_replay_${t} COMMAND replay_${t} ${inputs})
+endforeach()

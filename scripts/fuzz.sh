@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets of fuzz/ with clang (build-fuzz/) and runs each on its seed
+# corpus (docs/limits.md, "Fuzzing"):
+#   bash scripts/fuzz.sh short [SECONDS]    each target for SECONDS (default 15): make test
+#   bash scripts/fuzz.sh long [RUNS]        each target for RUNS executions (default 1e6): make fuzz
+# Without clang or its libFuzzer runtime it says so and exits 0 (skipped). A crash leaves its
+# input in build-fuzz/crashes/ and exits 1: copy it to fuzz/regressions/<target>/ (replayed by
+# ctest) once fixed. The corpus grown by a run stays in build-fuzz/corpus/.
+set -euo pipefail
+mode=${1:-short}
+arg=${2:-}
+cd "$(dirname "$0")/.."
+targets=(scenario set csv cli)
+
+if ! command -v clang >/dev/null || ! echo 'int LLVMFuzzerTestOneInput(const char *d, unsigned long n) { return 0; }' |
+    clang -x c -fsanitize=fuzzer -o /dev/null - 2>/dev/null; then
+    echo "fuzz: skipped (no clang with libFuzzer; scripts/install-deps.sh installs clang and libclang-rt-14-dev)"
+    exit 0
+fi
+cmake -S . -B build-fuzz -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DHD_FUZZ=ON \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHD_WITH_ODE=OFF -DHD_WITH_BULLET=OFF >/dev/null
+cmake --build build-fuzz -j"${JOBS:-2}" --target "${targets[@]/#/fuzz_}" >/dev/null
+
+case $mode in
+short) limit=(-max_total_time="${arg:-15}") ;;
+long) limit=(-runs="${arg:-1000000}") ;;
+*) echo "usage: $0 short [SECONDS] | long [RUNS]" >&2; exit 2 ;;
+esac
+mkdir -p build-fuzz/crashes
+status=0
+for t in "${targets[@]}"; do
+    mkdir -p "build-fuzz/corpus/$t"
+    log=build-fuzz/fuzz_$t.log
+    start=$(date +%s)
+    if ! "build-fuzz/fuzz/fuzz_$t" "${limit[@]}" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+        -artifact_prefix="build-fuzz/crashes/$t-" "build-fuzz/corpus/$t" "fuzz/corpus/$t" >"$log" 2>&1; then
+        echo "fuzz_$t: FAILED, see $log and build-fuzz/crashes/"
+        status=1
+        continue
+    fi
+    done_line=$(grep 'DONE' "$log" | tail -n 1)
+    execs=$(echo "$done_line" | sed 's/^#\([0-9]*\).*/\1/')
+    rate=$(echo "$done_line" | sed 's/.*exec\/s: \([0-9]*\).*/\1/')
+    echo "fuzz_$t: $execs executions in $(($(date +%s) - start)) s ($rate exec/s), no crash; $(echo "$done_line" | grep -o 'cov: [0-9]*')"
+done
+exit $status
