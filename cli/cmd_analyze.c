@@ -1,4 +1,4 @@
-/* hoistdyn analyze: the paper's analysis of a run folder (MODEL.md 9, docs/analysis.md):
+/* hoistdyn analyze: the paper's analysis of a run folder (docs/analysis.md):
  * spectra and Morlet scalograms of channels, envelopes along the loop, dangerous sections,
  * Q_total and S_total, written as CSV and analysis.json into the folder. */
 #include <cJSON.h>

@@ -36,7 +36,7 @@ static const char *const variant_names[] = {"tensioned", "traditional", NULL};
     {.group = grp, .name = nm, .type = HD_KEY_INT, .offset = offsetof(hd_scenario, field),    \
      rng, .def = dflt, .unit = "-", .doc = dc}
 
-/* Defaults: MODEL.md section 2 (the paper's Table 1 and hoistdyn's documented choices). The
+/* Defaults: the paper's Table 1 (docs/model.md) and hoistdyn's documented choices. The
  * rope damping gives about 1 % modal damping, c = 2 zeta omega rho_section, in the
  * rope-dominated first modes: longitudinal 0.54 Hz (3.4 rad/s) -> 2.6, lateral 0.083 Hz
  * (0.52 rad/s) -> 0.4. */

@@ -1,4 +1,4 @@
-/* hd_scenario.h - the immutable description of one hoist run (MODEL.md section 2) plus the
+/* hd_scenario.h - the immutable description of one hoist run (the paper's system, docs/model.md) plus the
  * numerical settings. A scenario is plain data: defaults come from hd_scenario_default()
  * (the paper's base case), a JSON file or "--set key=value" overrides change single fields,
  * and hd_scenario_validate() checks every field and their consistency before anything runs.
@@ -75,7 +75,7 @@ typedef struct {
     double field_rate;    /* output.field_rate [Hz] samples per second of the rope fields */
 } hd_scenario;
 
-/* The paper's base case (MODEL.md section 2) with hoistdyn's numerical defaults. */
+/* The paper's base case (docs/model.md) with hoistdyn's numerical defaults. */
 void hd_scenario_default(hd_scenario *sc);
 
 /* Input limits (docs/limits.md): a scenario file is about 2 kB and 2 levels deep. */
