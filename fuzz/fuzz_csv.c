@@ -26,8 +26,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     int tc = hd_csv_find(&t, "t");
     double t0, dt;
-    if (tc >= 0 && hd_uniform_sampling(t.data + tc, t.nrow, t.ncol, &t0, &dt, &err) == HD_OK && t.ncol >= 2 &&
-        t.nrow <= 256) {
+    hd_status sampled = tc >= 0 ? hd_uniform_sampling(t.data + tc, t.nrow, t.ncol, &t0, &dt, &err) : HD_EINPUT;
+    if (tc >= 0 && sampled != HD_OK) fuzz_check_message(&err);
+    if (sampled == HD_OK && t.ncol >= 2 && t.nrow <= 256) {
         hd_analysis_opts o;
         hd_analysis_default_opts(&o);
         o.cwt.nscales = 8;
@@ -36,8 +37,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         int c = tc == 0 ? 1 : 0;
         if (hd_analyze_channel(t.data + c, t.nrow, t.ncol, t0, dt, 1.0, &o, &a, &err) == HD_OK) hd_channel_analysis_free(&a);
         else fuzz_check_message(&err);
-    } else if (tc >= 0 && t.nrow >= 2) {
-        fuzz_check_message(&err);
     }
     hd_field_view v;
     if (hd_field_view_from_csv(&t, &v, &err) != HD_OK) fuzz_check_message(&err);

@@ -5,12 +5,13 @@
 #   bash scripts/fuzz.sh long [RUNS]        each target for RUNS executions (default 1e6): make fuzz
 # Without clang or its libFuzzer runtime it says so and exits 0 (skipped). A crash leaves its
 # input in build-fuzz/crashes/ and exits 1: copy it to fuzz/regressions/<target>/ (replayed by
-# ctest) once fixed. The corpus grown by a run stays in build-fuzz/corpus/.
+# ctest) once fixed. The corpus grown by a run stays in build-fuzz/corpus/. TARGETS="csv cli"
+# runs only those.
 set -euo pipefail
 mode=${1:-short}
 arg=${2:-}
 cd "$(dirname "$0")/.."
-targets=(scenario set csv cli)
+read -r -a targets <<<"${TARGETS:-scenario set csv cli}"   # TARGETS="csv cli" for some
 
 if ! command -v clang >/dev/null || ! echo 'int LLVMFuzzerTestOneInput(const char *d, unsigned long n) { return 0; }' |
     clang -x c -fsanitize=fuzzer -o /dev/null - 2>/dev/null; then
