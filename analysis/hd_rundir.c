@@ -197,7 +197,7 @@ hd_status hd_field_view_from_csv(const hd_csv *t, hd_field_view *v, hd_error *er
                             ? atof(t->name[c + j] + strlen(prefix)) : -1;
             if (fabs(xi - (double)j / (points - 1)) > 1e-3)
                 return hd_error_set(err, HD_EINPUT, "fields: expected %s%.3f in column %d, found %s", prefix,
-                                    (double)j / (points - 1), c + j + 1, c + j < t->ncol ? t->name[c + j] : "end of row");
+                                    (double)j / (points - 1), c + j + 1, c + j < t->ncol ? hd_q(t->name[c + j]) : "end of row");
         }
         v->u[s] = t->data + c;
     }

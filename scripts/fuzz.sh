@@ -20,7 +20,8 @@ if ! command -v clang >/dev/null || ! echo 'int LLVMFuzzerTestOneInput(const cha
 fi
 cmake -S . -B build-fuzz -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DHD_FUZZ=ON \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHD_WITH_ODE=OFF -DHD_WITH_BULLET=OFF >/dev/null
-cmake --build build-fuzz -j"${JOBS:-2}" --target "${targets[@]/#/fuzz_}" >/dev/null
+cmake --build build-fuzz -j"${JOBS:-2}" --target "${targets[@]/#/fuzz_}" >build-fuzz/build.log 2>&1 ||
+    { tail -n 20 build-fuzz/build.log; exit 1; }
 
 case $mode in
 short) limit=(-max_total_time="${arg:-15}") ;;
