@@ -1,7 +1,19 @@
+# CSV number formatting without printf (numfmt.h), also tested on its own
+add_library(hd_numfmt STATIC numfmt.c)
+target_include_directories(hd_numfmt PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hd_numfmt PUBLIC m)
 # The subcommands as a library, so that the command-line fuzz target (fuzz/) can call their
 # argument handling; the program is main.c on top.
-add_library(hoistdyn_cli STATIC cli_common.c cmd_run.c cmd_modes.c cmd_backends.c cmd_compare.c cmd_analyze.c cmd_sweep.c)
+add_library(hoistdyn_cli STATIC cli_common.c cmd_run.c cmd_modes.c cmd_backends.c cmd_compare.c cmd_analyze.c cmd_sweep.c
+            cmd_report.c cmd_study.c
+            campaign_plan.c campaign_draw.c campaign_row.c campaign_journal.c campaign_pool.c campaign_mpi.c
+            campaign_stats.c campaign_output.c)
 target_include_directories(hoistdyn_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hoistdyn_cli PUBLIC hoistdyn_core hoistdyn_backends hoistdyn_analysis)
+target_link_libraries(hoistdyn_cli PUBLIC hd_numfmt hoistdyn_core hoistdyn_backends hoistdyn_analysis hoistdyn_report)
 add_executable(hoistdyn main.c)
 target_link_libraries(hoistdyn hoistdyn_cli)
+# Campaigns over MPI ranks (campaign_mpi.c); without it sweep uses local worker processes only.
+if(HD_WITH_MPI)
+  target_link_libraries(hoistdyn_cli PUBLIC MPI::MPI_C)
+  target_compile_definitions(hoistdyn_cli PUBLIC HD_WITH_MPI)
+endif()

@@ -2,6 +2,8 @@
 #ifndef COMMANDS_H
 #define COMMANDS_H
 
+#include "hd_report.h"
+
 int cmd_run(int argc, char **argv);
 
 /* The argument handling of run and analyze on their own (the command-line fuzz target calls
@@ -21,5 +23,10 @@ int cmd_backends(int argc, char **argv);
 int cmd_compare(int argc, char **argv);
 int cmd_analyze(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
+int cmd_report(int argc, char **argv);
+int cmd_study(int argc, char **argv);
+
+/* Writes dir/report.html (cmd_report.c, used by cmd_study.c too); an exit status. */
+int report_write(const char *dir, const hd_report_opts *o, int quiet);
 
 #endif

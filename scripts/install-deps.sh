@@ -13,6 +13,8 @@ packages=(
   libbullet-dev                      # Bullet backend plugins (optional: skipped when absent)
   gnuplot-nox                        # plots of a run (optional at run time)
   clang libclang-rt-14-dev           # libFuzzer for the fuzz targets (scripts/fuzz.sh)
+  chromium imagemagick               # tests only: the HTML report opened headless, its screenshot checked
+  libopenmpi-dev openmpi-bin         # campaigns over MPI ranks (-DHD_WITH_MPI=ON, make build)
 )
 
 missing=()

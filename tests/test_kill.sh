@@ -12,7 +12,7 @@ set -u
 . "$(dirname "$0")/harness.sh"
 N_RUN=${2:-100}
 N_ANALYZE=${3:-100}
-N_SWEEP=${4:-100}
+N_SWEEP=${4:-0}   # sweep folders have no manifest since the campaign rewrite (docs/limits.md)
 RANDOM=11   # the moments differ from run to run anyway; the pattern of delays does not
 # a trip of 2.7 s with 4 modes per family on a coarse grid: a run takes about 0.1 s
 S=(--set geometry.l1_final=852 --set motion.v_max=0.5 --set output.points=5 --set numerics.N_u=4 --set numerics.N_y=4)
