@@ -88,7 +88,7 @@ hd_status hoistdyn_run(const hoistdyn_hoist *hh, const hoistdyn_run_opts *opts, 
     sample_feed f = {o, &r->res, h->sc.output_rate, 0};
     hd_progress_fn progress = o->on_sample ? feed : NULL;
     if (br.api) {
-        hd_cosim_params cp = {o->coupling_tol, o->coupling_iter};
+        hd_cosim_params cp = {o->coupling_tol, o->coupling_iter, br.settings, br.n_settings};
         st = hd_run_trip_cosim(&h->sc, br.api, &cp, o->fields, o->t_end, progress, &f, &r->res, err);
     } else {
         st = hd_run_trip_until(h, o->fields, o->t_end, progress, &f, &r->res, err);

@@ -60,7 +60,7 @@ static void own_plugin_dir(char *out, size_t len)
         return;
     }
     snprintf(rel, sizeof rel, "%s/%s", self, is_lib ? HD_PLUGIN_FROM_LIB : HD_PLUGIN_FROM_BIN);
-    snprintf(out, len, "%s", realpath(rel, real) ? real : rel); /* without "bin/.." when it exists */
+    snprintf(out, len, "%.*s", PATH_MAX - 1, realpath(rel, real) ? real : rel); /* without "bin/.." when it exists */
 }
 
 /* The search folders in order, as one malloc'ed array of strings (NULL-terminated) in one

@@ -104,7 +104,8 @@ static void set_state(void *p, const hd_body_state *in)
 }
 
 static const hd_backend_api api = {
-    .version = HD_BACKEND_VERSION, .name = "example", .engine_version = engine_version,
+    .version = HD_BACKEND_VERSION, .struct_size = sizeof(hd_backend_api), .name = "example",
+    .engine_version = engine_version,
     .precision = precision, .create = create, .destroy = destroy, .set_mass = set_mass,
     .step = step, .get_state = get_state, .state_size = state_size, .save_state = save_state,
     .restore_state = restore_state, .set_state = set_state,
