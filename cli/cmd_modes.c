@@ -18,6 +18,7 @@
 
 #define MAX_VMAX 16
 #define MAX_COUNT 64
+#define MAX_LISTED 40  /* more lateral veerings than this are counted, not listed */
 
 /* OpenBLAS, when it is the BLAS, starts threads even for these small matrices and then
  * spends most of its time waiting for them; one thread is several times faster here. */
@@ -367,21 +368,34 @@ static void print_along(const hd_hoist *h, const hd_track *tr, double wall)
     printf("# predicted resonances: h f_e crosses a family (sweep: |d(f - h f_e)/dt|, slow = strong)\n");
     printf("%9s %8s %5s %2s %9s %11s  %-13s %-8s %s\n", "t_s", "l1_m", "mode", "h", "f_Hz", "sweep_Hz/s", "phase",
            "excitation", "carried");
+    /* the listing keeps to what the model carries; crossings.csv and veerings.csv have all */
+    int beyond = 0, lateral = 0, crossed = 0;
     for (int i = 0; i < tr->n_cross; i++) {
         const hd_crossing *c = &tr->cross[i];
+        if (!c->carried) {
+            beyond++;
+            continue;
+        }
         printf("%9.3f %8.2f %5s %2d %9.5f %11.5f  %-13s %-8s %s\n", c->t, c->l1, mode_label(c->field, c->mode),
                c->harmonic, c->f, c->sweep, hd_track_phase_name(c->phase), c->rising ? "rising" : "falling",
                c->carried ? "yes" : "no");
     }
-    printf("# veerings of the reported families (cross: the families pass through, P_cross > 1/2)\n");
+    if (beyond) printf("# and %d crossings beyond the resolution (carried=no), in crossings.csv\n", beyond);
+    for (int i = 0; i < tr->n_veer; i++) lateral += tr->veer[i].field == HD_FIELD_Y, crossed += tr->veer[i].crossed;
+    int list_lateral = lateral <= MAX_LISTED;
+    printf("# veerings of the reported families (cross: the families pass through, P_cross > 1/2)%s\n",
+           list_lateral ? "" : "; the longitudinal ones");
     printf("%9s %8s %9s %10s %11s %8s  %s\n", "t_s", "l1_m", "modes", "gap_Hz", "rate_Hz/s", "P_cross", "families");
     for (int i = 0; i < tr->n_veer; i++) {
         const hd_veering *v = &tr->veer[i];
+        if (v->field == HD_FIELD_Y && !list_lateral) continue;
         char m[32];
         snprintf(m, sizeof m, "%s/%s", mode_label(v->field, v->mode_lo), mode_label(v->field, v->mode_hi));
         printf("%9.3f %8.2f %9s %10.5f %11.5f %8.3f  %s\n", v->t, v->l1, m, v->gap, v->rate, v->p_cross,
                v->crossed ? "cross" : "veer");
     }
+    if (!list_lateral)
+        printf("# and %d lateral veerings (of all %d, %d crossed), in veerings.csv\n", lateral, tr->n_veer, crossed);
 }
 
 /* The paper's running-speed study in one table: the fundamental's crossings per V_max. */
