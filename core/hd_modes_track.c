@@ -3,9 +3,11 @@
  *
  * Three passes:
  * 1. march: frozen modal analyses from t = 0 to the end of the trip; the tracked branches
- *    (the lowest n + MARGIN modes at t = 0) are matched to the new modes by the
- *    mass-weighted MAC and an optimal assignment; a step in which some branch finds no
- *    clear partner (MAC < MAC_OK) is halved until it does. The branches are then the
+ *    (by default every mode in the window below WINDOW f_top, new branches started as modes
+ *    come into it and ended above DEATH times that; with a fixed n the lowest n + MARGIN
+ *    modes at t = 0) are matched to the new modes by the mass-weighted MAC and an optimal
+ *    assignment, per independent part; a step in which some branch finds no clear partner
+ *    (MAC < MAC_OK) is halved until it does. The branches are then the
  *    continuous eigen-branches: they cross only where the modes do not interact at all
  *    (the two sides of the traditional hoist) and veer everywhere else.
  * 2. veerings: a local minimum of the gap between two neighbouring branches is fitted by the
