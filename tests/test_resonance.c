@@ -37,6 +37,10 @@ static int build(hd_hoist *h, double vmax, double runout_u)
     hd_scenario sc;
     hd_scenario_default(&sc);
     sc.v_max = vmax, sc.runout_u = runout_u, sc.runout_y = 0;
+    /* no lateral runout: the lateral field stays at rest in the runs and N_y does not enter
+     * them; the map's lateral crossings at N_y = 8 keep the test quick (the converged
+     * resolution's are in test_modes_along and docs/modes.md) */
+    sc.N_y = 8;
     hd_error err;
     if (hd_hoist_build(h, &sc, 1, &err) != HD_OK) {
         printf("FAIL: build: %s\n", err.msg);
