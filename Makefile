@@ -3,12 +3,17 @@
 #   make run    the paper's default scenario: out/default/{timeseries,fields}.csv, run.json,
 #               its analysis (spectra, wavelet scalograms, envelopes, dangerous sections) and plots
 #   make test   the test suite, then once more under AddressSanitizer + UBSan
-#   make bench  the speed and accuracy benchmark tables
+#   make bench  the speed and accuracy benchmark tables, also as JSON in benchmarks/results/
+#               (LUMPED_FLAGS=--quick shortens the lumped-mass comparison to a smoke run)
+#   make bench  the speed and accuracy benchmark tables (make bench-campaign: design campaigns)
+# The main build has MPI campaigns (-DHD_WITH_MPI=ON); the sanitizer and no-engines builds do not.
+#   make fuzz   the fuzz targets, 1e6 executions each (scripts/fuzz.sh; make test runs 15 s each)
 JOBS ?= 2
+LUMPED_FLAGS ?=
 BUILD ?= build
 ASAN_BUILD ?= build-asan
 
-.PHONY: all deps build run test test-asan test-no-engines bench studies clean
+.PHONY: all deps build run test test-asan test-no-engines test-fuzz fuzz bench bench-campaign studies clean
 
 all: build
 
@@ -16,7 +21,7 @@ deps:
 	@bash scripts/install-deps.sh
 
 build: deps
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DHD_WERROR=ON
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DHD_WERROR=ON -DHD_WITH_MPI=ON
 	cmake --build $(BUILD) -j$(JOBS)
 
 run: build
@@ -31,10 +36,18 @@ test: build
 	cd $(BUILD) && ctest --output-on-failure
 	$(MAKE) test-asan
 	$(MAKE) test-no-engines
+	$(MAKE) test-fuzz
+
+# A short run of every fuzz target (skipped without clang); `make fuzz` is the long one.
+test-fuzz: deps
+	JOBS=$(JOBS) bash scripts/fuzz.sh short
+
+fuzz: deps
+	JOBS=$(JOBS) bash scripts/fuzz.sh long $(FUZZ_RUNS)
 
 # As on a machine without the engines' -dev packages: plugins skipped, everything else passes.
 test-no-engines: deps
-	cmake -S . -B build-no-engines -DCMAKE_BUILD_TYPE=Release -DHD_WERROR=ON -DHD_WITH_ODE=OFF -DHD_WITH_BULLET=OFF
+	cmake -S . -B build-no-engines -DCMAKE_BUILD_TYPE=Release -DHD_WERROR=ON -DHD_WITH_ODE=OFF -DHD_WITH_BULLET=OFF -DHD_WITH_MUJOCO=OFF
 	cmake --build build-no-engines -j$(JOBS)
 	cd build-no-engines && ctest --output-on-failure
 
@@ -46,12 +59,16 @@ test-asan: deps
 bench: build
 	./$(BUILD)/benchmarks/bench_trip
 	./$(BUILD)/benchmarks/bench_backends
-	./$(BUILD)/benchmarks/bench_lumped
+	./$(BUILD)/benchmarks/bench_lumped $(LUMPED_FLAGS)
 	./$(BUILD)/benchmarks/bench_cwt
 	./$(BUILD)/benchmarks/bench_modes
+
+# design campaigns: the 81-run damping sweep on 1 and 2 workers and 2 MPI ranks, the cost per run
+bench-campaign: build
+	bash benchmarks/bench_campaign.sh $(BUILD)
 
 studies: build
 	bash scripts/paper_studies.sh
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD) build-no-engines
+	rm -rf $(BUILD) $(ASAN_BUILD) build-no-engines build-fuzz

@@ -13,6 +13,7 @@
 
 #include <time.h>
 
+#include "bench_json.h"
 #include "hd_modes_track.h"
 #include "hd_run.h"
 
@@ -129,8 +130,12 @@ int main(int argc, char **argv)
     printf("bench_modes: medians of %d runs; BLAS threads: %s\n\n", repeat,
            threads ? "the library's default" : openblas_set_num_threads ? "1 (OpenBLAS)" : "not OpenBLAS, unchanged");
 
+    cJSON *doc = bench_json_new("bench_modes", "natural frequencies along the trip against one trip simulation, medians");
+    cJSON_AddNumberToObject(doc, "repeat", repeat);
     hd_hoist *h = build(8, 8, 0);
     double trip = time_trip(h, repeat < 3 ? repeat : 3);
+    cJSON_AddNumberToObject(doc, "trip_wall_s_N8", trip);
+    cJSON *rows = bench_json_table(doc, "along_vs_samples", "tensioned, N = 8, 6 + 6 families, 3 harmonics");
     printf("one trip simulation, tensioned, N_u = N_y = 8 (n_q = %d): %.3f s wall\n\n", h->model.n_q, trip);
     printf("modes along the trip, tensioned, N = 8, the lowest 6 + 6 families, 3 harmonics\n");
     printf("%8s %10s %10s %8s %12s %12s %10s\n", "samples", "wall_s", "analyses", "kept", "ms/analysis", "crossings",
@@ -141,6 +146,11 @@ int main(int argc, char **argv)
         double w = time_along(h, samples[i], 6, 3, repeat, &tr, NULL);
         printf("%8d %10.4f %10ld %8d %12.3f %12d %9.1f%%\n", samples[i], w, tr.n_analyses, tr.n_points,
                1e3 * w / tr.n_analyses, tr.n_cross, 100 * w / trip);
+        cJSON *r = bench_json_row(rows);
+        cJSON_AddNumberToObject(r, "samples", samples[i]);
+        cJSON_AddNumberToObject(r, "wall_s", w);
+        cJSON_AddNumberToObject(r, "analyses", (double)tr.n_analyses);
+        cJSON_AddNumberToObject(r, "crossings", tr.n_cross);
         hd_track_free(&tr);
     }
     hd_hoist_free(h);
@@ -151,6 +161,7 @@ int main(int argc, char **argv)
     printf("\nmodes along the trip, 200 samples, every family the excitation reaches, versus N_y (N_u = 8)\n");
     printf("%4s %2s %7s %9s %9s %9s %8s %10s %12s %12s\n", "N_y", "H", "n_q", "families", "wall_s", "cpu_s",
            "analyses", "ms/anal.", "Y crossings", "not carried");
+    rows = bench_json_table(doc, "every_family_vs_N_y", "200 samples, N_u = 8");
     static const int nys[] = {8, 16, 32, 40, 48};
     for (size_t i = 0; i < sizeof nys / sizeof *nys; i++)
         for (int H = 1; H <= 3; H += 2) {
@@ -160,6 +171,12 @@ int main(int argc, char **argv)
             printf("%4d %2d %7d %4d + %-3d %9.3f %9.3f %8ld %10.3f %12d %12d\n", nys[i], H, hn->model.n_q, tr.n[0],
                    tr.n[1], w, cpu, tr.n_analyses, 1e3 * cpu / tr.n_analyses, crossings(&tr, 1, 0),
                    not_carried(&tr, 1, 0));
+            cJSON *r = bench_json_row(rows);
+            cJSON_AddNumberToObject(r, "N_y", nys[i]);
+            cJSON_AddNumberToObject(r, "harmonics", H);
+            cJSON_AddNumberToObject(r, "families_U", tr.n[0]);
+            cJSON_AddNumberToObject(r, "families_Y", tr.n[1]);
+            cJSON_AddNumberToObject(r, "cpu_s", cpu);
             hd_track_free(&tr);
             hd_hoist_free(hn);
             free(hn);
@@ -178,5 +195,7 @@ int main(int argc, char **argv)
             hd_hoist_free(hn);
             free(hn);
         }
-    return 0;
+    int bad = bench_json_write(doc, NULL);
+    cJSON_Delete(doc);
+    return bad ? 1 : 0;
 }
