@@ -3,9 +3,12 @@
 #   make run    the paper's default scenario: out/default/{timeseries,fields}.csv, run.json,
 #               its analysis (spectra, wavelet scalograms, envelopes, dangerous sections) and plots
 #   make test   the test suite, then once more under AddressSanitizer + UBSan
-#   make bench  the speed and accuracy benchmark tables (make bench-campaign: design campaigns)
+#   make bench  the speed and accuracy benchmark tables, also as JSON in benchmarks/results/
+#               (LUMPED_FLAGS=--quick shortens the lumped-mass comparison to a smoke run)
+#               (make bench-campaign: design campaigns)
 # The main build has MPI campaigns (-DHD_WITH_MPI=ON); the sanitizer and no-engines builds do not.
 JOBS ?= 2
+LUMPED_FLAGS ?=
 BUILD ?= build
 ASAN_BUILD ?= build-asan
 
@@ -47,7 +50,7 @@ test-asan: deps
 bench: build
 	./$(BUILD)/benchmarks/bench_trip
 	./$(BUILD)/benchmarks/bench_backends
-	./$(BUILD)/benchmarks/bench_lumped
+	./$(BUILD)/benchmarks/bench_lumped $(LUMPED_FLAGS)
 	./$(BUILD)/benchmarks/bench_cwt
 	./$(BUILD)/benchmarks/bench_modes
 

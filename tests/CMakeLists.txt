@@ -22,6 +22,7 @@ add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_
 hd_test(trip)
 hd_test(failure)
 hd_test(numfmt)
+hd_test(convergence)
 target_link_libraries(test_numfmt hd_numfmt)
 hd_test(fft)
 target_link_libraries(test_fft hoistdyn_analysis)
@@ -48,6 +49,7 @@ target_link_libraries(test_traditional hd_fixtures hd_ref hoistdyn_core)
 add_test(NAME traditional COMMAND test_traditional $<TARGET_FILE:hoistdyn>)
 hd_test(resonance)
 add_test(NAME sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.sh $<TARGET_FILE:hoistdyn>)
+add_test(NAME report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_report.sh $<TARGET_FILE:hoistdyn>)
 # design campaigns: the statistics on known answers, then the campaign tests (grid, resume
 # after kill -9, failed runs, samples; with MPI when the build has it) with the statistics
 # of a 200-sample campaign checked by the same program against a direct computation
