@@ -34,7 +34,7 @@ fi
 run sweep --param pulley.c_p --values 0,2e5 "${SMALL[@]}" --jobs 2 --out list
 header=$(head -n 1 list/sweep.csv 2>/dev/null)
 rows=$(($(wc -l <list/sweep.csv 2>/dev/null || echo 1) - 1))
-if [ $rc -eq 0 ] && [ "$rows" -eq 2 ] && [[ $header == run,pulley.c_p,status,max_abs_C1_U_dyn,*Q_total,S_total,*,t_reached,error ]]; then
+if [ $rc -eq 0 ] && [ "$rows" -eq 2 ] && [[ $header == run,value,failed,max_abs_C1_U_dyn,*Q_total,S_total,*,t_reached,error ]]; then
     ok "list 0,2e5: exit 0, sweep.csv with the header and $rows rows"
 else
     fail "list 0,2e5: exit $rc, $rows rows, header '$header', stderr '$(first_err)'"
@@ -142,7 +142,7 @@ refuse 'pulley.c_p|lognormal'             --sample 'pulley.c_p=normal(0,1e4)' --
 
 run sweep --param numerics.newton_max_iter --values 12,1 "${SMALL[@]}" --out failing
 st=$(awk -F, 'NR > 1 { printf "%s ", $3 }' failing/sweep.csv 2>/dev/null)
-if [ $rc -eq 3 ] && [ "$st" = "ok failed " ] && grep -q '^2,1,failed,.*"step from t = .*Newton did not converge' failing/sweep.csv &&
+if [ $rc -eq 3 ] && [ "$st" = "0 1 " ] && grep -q '^2,1,1,.*"step from t = .*Newton did not converge' failing/sweep.csv &&
    grep -q '1 of 2 runs failed' err.txt && grep -q 'run 2 failed at t = ' out.txt; then
     ok "a failing run: exit 3, its row has the error, the other row its results: $(first_err)"
 else
