@@ -47,6 +47,8 @@ static void usage(FILE *f)
                "  -h, --help           this text\n");
 }
 
+static const char *law_name(lumped_law l) { return l == LUMPED_LAW_EXACT ? "exact" : "model"; }
+
 static double max_err(const double *e)
 {
     double m = 0;
@@ -135,6 +137,7 @@ int main(int argc, char **argv)
     if (scj) cJSON_AddItemToObject(cfg, "scenario", cJSON_Parse(scj)), free(scj);
     lumped_opts lo;
     lumped_default_opts(&lo);
+    lo.law = lumped_law_of(&sc);   /* the continuum hoistdyn solves for this scenario */
     printf("bench_lumped (hoistdyn %s): assumed modes against lumped masses, CPU time of one core per run\n", HD_VERSION);
     cJSON *m = cJSON_GetObjectItemCaseSensitive(doc, "machine");
     if (m)
@@ -155,18 +158,19 @@ int main(int argc, char **argv)
     cJSON *rows = bench_json_table(doc, "validation_frozen", "frozen loop, constant forces on C1 from rest; "
                                                              "relative L2 against the assumed modes");
     const double fz_dx[3] = {1, 0.5, 0.5};
+    const lumped_law other = lo.law == LUMPED_LAW_EXACT ? LUMPED_LAW_MODEL : LUMPED_LAW_EXACT;
     for (int k = 0; k < 3; k++) {
         lumped_opts o = lo;
         o.dx = fz_dx[k], o.frozen = 1, o.f_u_c1 = F_U, o.f_y_c1 = F_Y, o.t_end = T_fz;
-        o.law = k == 2 ? LUMPED_LAW_EXACT : LUMPED_LAW_MODEL;
+        o.law = k == 2 ? other : lo.law;
         bl_run_lumped(&sc, &o, &s);
         double e[BL_NCH];
         errors(&s, &ref, 0, T_fz, e);
         char label[64];
-        snprintf(label, sizeof label, "lumped, %s law, dx = %.2g m", k == 2 ? "exact" : "model", o.dx);
+        snprintf(label, sizeof label, "lumped, %s law, dx = %.2g m", law_name(o.law), o.dx);
         print_errors(label, e);
         cJSON *o_ = bench_json_row(rows);
-        cJSON_AddStringToObject(o_, "law", k == 2 ? "exact" : "model");
+        cJSON_AddStringToObject(o_, "law", law_name(o.law));
         cJSON_AddNumberToObject(o_, "dx_m", o.dx);
         json_errors(o_, e);
         bl_free(&s);
@@ -240,7 +244,7 @@ int main(int argc, char **argv)
     head();
     cJSON *srows = bench_json_table(doc, "validation_trip_start", "first seconds of the trip, relative L2 against the reference");
     errors(&prev, &ref, 0, T_start, e);
-    snprintf(label, sizeof label, "lumped, model law, dx = %.3g m", dxs[n_dx - 2]);
+    snprintf(label, sizeof label, "lumped, %s law, dx = %.3g m", law_name(lo.law), dxs[n_dx - 2]);
     print_errors(label, e);
     o_ = bench_json_row(srows);
     cJSON_AddStringToObject(o_, "what", label);
@@ -248,15 +252,15 @@ int main(int argc, char **argv)
     json_errors(o_, e);
     {
         lumped_opts o = lo;
-        o.dx = dxs[n_dx - 2], o.t_end = t_end, o.law = LUMPED_LAW_EXACT;
-        fprintf(stderr, "lumped masses, exact law, dx = %g m ...\n", o.dx);
+        o.dx = dxs[n_dx - 2], o.t_end = t_end, o.law = lo.law == LUMPED_LAW_EXACT ? LUMPED_LAW_MODEL : LUMPED_LAW_EXACT;
+        fprintf(stderr, "lumped masses, %s law, dx = %g m ...\n", law_name(o.law), o.dx);
         bl_series ex;
         bl_run_lumped(&sc, &o, &ex);
         for (int w = 0; w < 3; w++) {
             double t1 = w ? T : T_start;
             errors(&ex, w == 2 ? &prev : &ref, 0, t1, e);
-            snprintf(label, sizeof label, "lumped, exact law, dx = %.3g m, %s", o.dx,
-                     w == 0 ? "same window" : w == 1 ? "whole trip" : "whole trip vs model law");
+            snprintf(label, sizeof label, "lumped, %s law, dx = %.3g m, %s", law_name(o.law), o.dx,
+                     w == 0 ? "same window" : w == 1 ? "whole trip" : "whole trip vs the other law");
             print_errors(label, e);
             o_ = bench_json_row(srows);
             cJSON_AddStringToObject(o_, "what", label);

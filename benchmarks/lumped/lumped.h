@@ -29,6 +29,10 @@ typedef struct {
 
 void lumped_default_opts(lumped_opts *o);
 
+/* The law matching hoistdyn's numerics.lateral_tension: EXACT for "stretched" (T / (1 + eps),
+ * docs/model.md), MODEL for the default "unstretched". */
+lumped_law lumped_law_of(const hd_scenario *sc);
+
 enum { LUMPED_MAX_CH = 8 };
 
 typedef struct {

@@ -24,7 +24,8 @@ static void usage(FILE *f)
                "  -s, --set KEY=VALUE  override one scenario key (docs/scenario.md); repeatable\n"
                "  -d, --dx M           node spacing along the rope in m (default 1)\n"
                "  -c, --cfl C          step as a fraction of the stability limit dx / c (default 0.99)\n"
-               "  -l, --law NAME       model (hoistdyn's strain, default) or exact (geometrically exact)\n"
+               "  -l, --law NAME       model (hoistdyn's strain) or exact (geometrically exact); default:\n"
+               "                       exact when numerics.lateral_tension is stretched, else model\n"
                "  -t, --t-end T        stop at T s (default: the whole trip)\n"
                "  -o, --out DIR        write DIR/timeseries.csv (default: out/lumped)\n"
                "  -h, --help           this text\n\n"
@@ -70,7 +71,7 @@ int main(int argc, char **argv)
                                          {"t-end", required_argument, NULL, 't'}, {"out", required_argument, NULL, 'o'},
                                          {"help", no_argument, NULL, 'h'}, {NULL, 0, NULL, 0}};
     const char *sets[128], *out = "out/lumped";
-    int n_sets = 0, c;
+    int n_sets = 0, c, law_given = 0;
     lumped_opts o;
     lumped_default_opts(&o);
     while ((c = getopt_long(argc, argv, "s:d:c:l:t:o:h", opts, NULL)) != -1) {
@@ -84,6 +85,7 @@ int main(int argc, char **argv)
         case 't': if (number("--t-end", optarg, &o.t_end)) return 2; break;
         case 'o': out = optarg; break;
         case 'l':
+            law_given = 1;
             if (strcmp(optarg, "model") == 0) o.law = LUMPED_LAW_MODEL;
             else if (strcmp(optarg, "exact") == 0) o.law = LUMPED_LAW_EXACT;
             else return fprintf(stderr, "lumped_trip: --law: expected \"model\" or \"exact\", got \"%s\"\n", optarg), 2;
@@ -100,6 +102,7 @@ int main(int argc, char **argv)
         return fprintf(stderr, "lumped_trip: %s\n", err.msg), 2;
     for (int k = 0; k < n_sets; k++)
         if (hd_scenario_set(&sc, sets[k], &err) != HD_OK) return fprintf(stderr, "lumped_trip: %s\n", err.msg), 2;
+    if (!law_given) o.law = lumped_law_of(&sc);
     lumped_result r;
     hd_status st = lumped_run(&sc, &o, &r, &err);
     if (st != HD_OK) return fprintf(stderr, "lumped_trip: %s\n", err.msg), st == HD_EINPUT ? 2 : 1;

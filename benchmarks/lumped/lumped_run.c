@@ -17,6 +17,11 @@ void lumped_default_opts(lumped_opts *o)
     o->law = LUMPED_LAW_MODEL;
 }
 
+lumped_law lumped_law_of(const hd_scenario *sc)
+{
+    return sc->lateral_tension == HD_LATERAL_STRETCHED ? LUMPED_LAW_EXACT : LUMPED_LAW_MODEL;
+}
+
 static double clock_of(clockid_t id)
 {
     struct timespec ts;
