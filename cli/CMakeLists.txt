@@ -2,5 +2,13 @@
 add_library(hd_numfmt STATIC numfmt.c)
 target_include_directories(hd_numfmt PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hd_numfmt PUBLIC m)
-add_executable(hoistdyn main.c cli_common.c cmd_run.c cmd_modes.c cmd_backends.c cmd_compare.c cmd_analyze.c cmd_sweep.c)
-target_link_libraries(hoistdyn hd_numfmt hoistdyn_core hoistdyn_backends hoistdyn_analysis)
+add_executable(hoistdyn main.c cli_common.c cmd_run.c cmd_modes.c cmd_backends.c cmd_compare.c compare_work_precision.c cmd_analyze.c
+               cmd_sweep.c cmd_conformance.c cmd_report.c cmd_study.c
+               campaign_plan.c campaign_draw.c campaign_row.c campaign_journal.c campaign_pool.c campaign_mpi.c
+               campaign_stats.c campaign_output.c)
+target_link_libraries(hoistdyn hd_numfmt hoistdyn_core hoistdyn_backends hoistdyn_analysis hoistdyn_report)
+# Campaigns over MPI ranks (campaign_mpi.c); without it sweep uses local worker processes only.
+if(HD_WITH_MPI)
+  target_link_libraries(hoistdyn MPI::MPI_C)
+  target_compile_definitions(hoistdyn PRIVATE HD_WITH_MPI)
+endif()

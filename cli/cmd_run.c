@@ -279,8 +279,15 @@ int cmd_run(int argc, char **argv)
         free(h);
         return EXIT_USAGE;
     }
+    if (ba.isolate && hd_backend_isolate(&br, &err) != HD_OK) {
+        fprintf(stderr, "hoistdyn: %s\n", err.msg);
+        hd_backend_unload(&br);
+        hd_hoist_free(h);
+        free(h);
+        return EXIT_USAGE;
+    }
     hd_run_result res;
-    hd_cosim_params cp = {ba.coupling_tol, ba.coupling_iter};
+    hd_cosim_params cp = {ba.coupling_tol, ba.coupling_iter, br.settings, br.n_settings};
     hd_status st = br.api ? hd_run_trip_cosim(&sc, br.api, &cp, fields, 0, progress_line, NULL, &res, &err)
                           : hd_run_trip(h, fields, progress_line, NULL, &res, &err);
     progress_done();
@@ -291,6 +298,8 @@ int cmd_run(int argc, char **argv)
         free(h);
         return EXIT_FAILED;
     }
+    if (br.api && strlen(ba.backend) < sizeof res.backend) /* the spec with its options, as given */
+        snprintf(res.backend, sizeof res.backend, "%s", ba.backend);
     rc = write_outputs(out, h, &res, fields) ? EXIT_FAILED : EXIT_OK;
     if (rc == EXIT_OK && !quiet) print_summary(h, &res, out);
     hd_run_result_free(&res);
