@@ -4,8 +4,8 @@
 #               its analysis (spectra, wavelet scalograms, envelopes, dangerous sections) and plots
 #   make test   the test suite, then once more under AddressSanitizer + UBSan
 #   make bench  the speed and accuracy benchmark tables, also as JSON in benchmarks/results/
-#               (LUMPED_FLAGS=--quick shortens the lumped-mass comparison to a smoke run)
-#   make bench  the speed and accuracy benchmark tables (make bench-campaign: design campaigns)
+#               (LUMPED_FLAGS=--quick shortens the lumped-mass comparison to a smoke run;
+#               make bench-campaign: design campaigns)
 # The main build has MPI campaigns (-DHD_WITH_MPI=ON); the sanitizer and no-engines builds do not.
 JOBS ?= 2
 LUMPED_FLAGS ?=
