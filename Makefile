@@ -7,12 +7,13 @@
 #               (LUMPED_FLAGS=--quick shortens the lumped-mass comparison to a smoke run;
 #               make bench-campaign: design campaigns)
 # The main build has MPI campaigns (-DHD_WITH_MPI=ON); the sanitizer and no-engines builds do not.
+#   make fuzz   the fuzz targets, 1e6 executions each (scripts/fuzz.sh; make test runs 15 s each)
 JOBS ?= 2
 LUMPED_FLAGS ?=
 BUILD ?= build
 ASAN_BUILD ?= build-asan
 
-.PHONY: all deps build run test test-asan test-no-engines bench bench-campaign studies clean
+.PHONY: all deps build run test test-asan test-no-engines test-fuzz fuzz bench bench-campaign studies clean
 
 all: build
 
@@ -35,6 +36,14 @@ test: build
 	cd $(BUILD) && ctest --output-on-failure
 	$(MAKE) test-asan
 	$(MAKE) test-no-engines
+	$(MAKE) test-fuzz
+
+# A short run of every fuzz target (skipped without clang); `make fuzz` is the long one.
+test-fuzz: deps
+	JOBS=$(JOBS) bash scripts/fuzz.sh short
+
+fuzz: deps
+	JOBS=$(JOBS) bash scripts/fuzz.sh long $(FUZZ_RUNS)
 
 # As on a machine without the engines' -dev packages: plugins skipped, everything else passes.
 test-no-engines: deps
@@ -62,4 +71,4 @@ studies: build
 	bash scripts/paper_studies.sh
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD) build-no-engines
+	rm -rf $(BUILD) $(ASAN_BUILD) build-no-engines build-fuzz
