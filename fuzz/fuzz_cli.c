@@ -17,9 +17,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
     (void)argc, (void)argv;
-    /* the messages are still formatted (and checked by the sanitizers), not shown */
-    if (!freopen("/dev/null", "r", stdin) || !freopen("/dev/null", "w", stdout) || !freopen("/dev/null", "w", stderr))
-        abort();
+    /* nothing is read from a terminal; the messages are hidden by -close_fd_mask=3
+     * (scripts/fuzz.sh), which keeps libFuzzer's own report */
+    if (!freopen("/dev/null", "r", stdin)) abort();
     return 0;
 }
 

@@ -34,13 +34,13 @@ for t in "${targets[@]}"; do
     mkdir -p "build-fuzz/corpus/$t"
     log=build-fuzz/fuzz_$t.log
     start=$(date +%s)
-    if ! "build-fuzz/fuzz/fuzz_$t" "${limit[@]}" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+    if ! "build-fuzz/fuzz/fuzz_$t" "${limit[@]}" -close_fd_mask=3 -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
         -artifact_prefix="build-fuzz/crashes/$t-" "build-fuzz/corpus/$t" "fuzz/corpus/$t" >"$log" 2>&1; then
         echo "fuzz_$t: FAILED, see $log and build-fuzz/crashes/"
         status=1
         continue
     fi
-    done_line=$(grep 'DONE' "$log" | tail -n 1)
+    done_line=$(grep 'DONE' "$log" | tail -n 1 || true)
     execs=$(echo "$done_line" | sed 's/^#\([0-9]*\).*/\1/')
     rate=$(echo "$done_line" | sed 's/.*exec\/s: \([0-9]*\).*/\1/')
     echo "fuzz_$t: $execs executions in $(($(date +%s) - start)) s ($rate exec/s), no crash; $(echo "$done_line" | grep -o 'cov: [0-9]*')"
