@@ -35,9 +35,11 @@ static int write_csv(const campaign_result *r)
     const campaign_plan *p = r->plan;
     atomic_file af;
     if (atomic_open(&af, r->dir, "sweep.csv")) return -1;
+    /* a one-key campaign names its key column "value", as sweep.csv always did (the key is
+     * sweep.json's "param"); every column but error is a number, as hd_csv readers expect */
     fprintf(af.f, "run");
-    for (int a = 0; a < p->n_axes; a++) fprintf(af.f, ",%s", p->axis[a].key);
-    fprintf(af.f, ",status");
+    for (int a = 0; a < p->n_axes; a++) fprintf(af.f, ",%s", p->n_axes == 1 ? "value" : p->axis[a].key);
+    fprintf(af.f, ",failed");
     for (int c = 0; c < N_COLS; c++) fprintf(af.f, ",%s", campaign_columns[c].name);
     fprintf(af.f, ",t_reached,error\n");
     for (long k = 0; k < p->n_runs; k++) {
@@ -48,7 +50,7 @@ static int write_csv(const campaign_result *r)
             hd_scenario_format_number(num, sizeof num, plan_value(p, k, a));
             fprintf(af.f, ",%s", num);
         }
-        fprintf(af.f, ",%s", row->state == ROW_DONE ? "ok" : "failed");
+        fprintf(af.f, ",%d", row->state == ROW_DONE ? 0 : 1);
         for (int c = 0; c < N_COLS; c++) {
             fputc(',', af.f);
             put_metric(af.f, c, row->col[c]);
@@ -152,7 +154,7 @@ static cJSON *columns_json(const campaign_plan *p)
     cJSON *a = cJSON_CreateArray();
     for (int c = -2; c < N_COLS + 2; c++) {
         cJSON *o = cJSON_CreateObject();
-        static const column_info before[2] = {{"run", "- (1 = first)"}, {"status", "ok or failed"}};
+        static const column_info before[2] = {{"run", "- (1 = first)"}, {"failed", "0 done, 1 failed"}};
         static const column_info after[2] = {{"t_reached", "s"}, {"error", "text"}};
         const column_info *ci = c < 0 ? &before[c + 2] : c < N_COLS ? &campaign_columns[c] : &after[c - N_COLS];
         cJSON_AddStringToObject(o, "name", ci->name);
@@ -161,7 +163,7 @@ static cJSON *columns_json(const campaign_plan *p)
         if (c == -2)   /* the keys follow run */
             for (int k = 0; k < p->n_axes; k++) {
                 cJSON *ko = cJSON_CreateObject();
-                cJSON_AddStringToObject(ko, "name", p->axis[k].key);
+                cJSON_AddStringToObject(ko, "name", p->n_axes == 1 ? "value" : p->axis[k].key);
                 cJSON_AddStringToObject(ko, "unit", "the key's (docs/scenario.md)");
                 cJSON_AddItemToArray(a, ko);
             }

@@ -327,6 +327,7 @@ static int sweep(runner *r, const char *sub, const char *key, const char *values
     arg(r, "--param=%s", key);
     arg(r, "--values=%s", values);
     arg(r, "--out=%s", dir);
+    arg(r, "%s", "--restart");   /* a study starts anew: no rows of an earlier build resumed */
     if (r->a->jobs) {
         snprintf(j, sizeof j, "%d", r->a->jobs);
         arg(r, "--jobs=%s", j);

@@ -52,7 +52,7 @@ wait_rows() {
 run sweep "${GRID[@]}" --jobs 1 --out g1 -q
 n1=$(($(wc -l <g1/sweep.csv 2>/dev/null || echo 1) - 1))
 header=$(head -n 1 g1/sweep.csv 2>/dev/null)
-if [ $rc -eq 0 ] && [ "$n1" -eq 12 ] && [[ $header == run,pulley.c_p,pulley.F_T,status,max_abs_C1_U_dyn,* ]] &&
+if [ $rc -eq 0 ] && [ "$n1" -eq 12 ] && [[ $header == run,pulley.c_p,pulley.F_T,failed,max_abs_C1_U_dyn,* ]] &&
    [ "$(awk -F, 'NR == 13 { print $2 "/" $3 }' g1/sweep.csv)" = "200000/200000" ]; then
     ok "12-run grid, --jobs 1: exit 0, 12 rows, the keys in the first columns, the last key fastest"
 else
@@ -162,8 +162,8 @@ row4=$(sed -n 5p f/sweep.csv 2>/dev/null)
 t4=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "t_reached") c = i } NR == 5 { print $c }' f/sweep.csv 2>/dev/null)
 t1=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "t_reached") c = i } NR == 2 { print $c }' f/sweep.csv 2>/dev/null)
 q=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "Q_total") c = i } NR > 1 && $c > 0 { n++ } END { print n + 0 }' f/sweep.csv 2>/dev/null)
-if [ $rc -eq 3 ] && [ "$status" = "ok ok ok failed failed failed " ] &&
-   [[ $row4 == 4,1,0,failed,*'"step from t = 0'*'Newton did not converge'* ]] && [ "$t4" = 0 ] &&
+if [ $rc -eq 3 ] && [ "$status" = "0 0 0 1 1 1 " ] &&
+   [[ $row4 == 4,1,0,1,*'"step from t = 0'*'Newton did not converge'* ]] && [ "$t4" = 0 ] &&
    awk -v t="$t1" 'BEGIN { exit !(t > 6) }' && [ "$q" -eq 3 ]; then
     ok "failing combinations: exit 3, their rows carry the error and t_reached = $t4 s, the others finish (t_reached = $t1 s) with results"
 else

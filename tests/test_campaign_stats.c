@@ -197,11 +197,11 @@ static void check_draws(const table *t, int c, const char *key, const char *dist
 
 static void check_metric(const table *t, const cJSON *st, int c, int k, const int *kc, char names[][64])
 {
-    int n = 0, status = column(t, "status");
+    int n = 0, failed = column(t, "failed");
     double *y = malloc((size_t)t->n_rows * sizeof *y), *x = malloc((size_t)t->n_rows * (size_t)k * sizeof *x);
     for (int i = 0; i < t->n_rows; i++) {
         double v = num(t, i, c);
-        if (strcmp(t->cell[(size_t)i * MAX_COLS + status], "ok") || !isfinite(v)) continue;
+        if (num(t, i, failed) != 0 || !isfinite(v)) continue;
         for (int j = 0; j < k; j++) x[(size_t)n * k + j] = num(t, i, kc[j]);
         y[n++] = v;
     }
@@ -286,7 +286,7 @@ static void campaign(const char *dir)
         k++;
     }
     int checked = 0;
-    for (int c = column(&t, "status") + 1; c < column(&t, "t_reached"); c++) {
+    for (int c = column(&t, "failed") + 1; c < column(&t, "t_reached"); c++) {
         if (!strcmp(t.name[c], "wall_s") || !strcmp(t.name[c], "steps")) continue;
         if (!cJSON_GetObjectItemCaseSensitive(st, t.name[c])) continue;   /* no finite value */
         check_metric(&t, st, c, k, kc, names);
