@@ -443,7 +443,7 @@ static void test_bad_input(tally *t)
     expect_bad(t, "key in the wrong group", BY_LOAD, "{\"rope\": {\"m_p\": 4000}}", "rope.m_p",
                "\"pulley\"");
     expect_bad(t, "wrong type", BY_LOAD, "{\"rope\": {\"E\": \"1e11\"}}", "\"rope.E\"",
-               "expected a number > 0, got a string");
+               "expected a number in [1e+08, 1e+13], got a string");
     expect_bad(t, "non-integral int", BY_LOAD, "{\"numerics\": {\"N_u\": 8.5}}",
                "\"numerics.N_u\"", "expected an integer in 1..160, got 8.5");
     expect_bad(t, "negative mass", BY_LOAD,
