@@ -58,6 +58,7 @@ test-asan: deps
 
 bench: build
 	./$(BUILD)/benchmarks/bench_trip
+	./$(BUILD)/benchmarks/bench_convergence
 	./$(BUILD)/benchmarks/bench_backends
 	./$(BUILD)/benchmarks/bench_lumped $(LUMPED_FLAGS)
 	./$(BUILD)/benchmarks/bench_cwt
