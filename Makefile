@@ -4,8 +4,8 @@
 #               its analysis (spectra, wavelet scalograms, envelopes, dangerous sections) and plots
 #   make test   the test suite, then once more under AddressSanitizer + UBSan
 #   make bench  the speed and accuracy benchmark tables, also as JSON in benchmarks/results/
-#               (LUMPED_FLAGS=--quick shortens the lumped-mass comparison to a smoke run)
-#   make bench  the speed and accuracy benchmark tables (make bench-campaign: design campaigns)
+#               (LUMPED_FLAGS=--quick shortens the lumped-mass comparison to a smoke run;
+#               make bench-campaign: design campaigns)
 # The main build has MPI campaigns (-DHD_WITH_MPI=ON); the sanitizer and no-engines builds do not.
 #   make fuzz   the fuzz targets, 1e6 executions each (scripts/fuzz.sh; make test runs 15 s each)
 JOBS ?= 2
@@ -58,6 +58,7 @@ test-asan: deps
 
 bench: build
 	./$(BUILD)/benchmarks/bench_trip
+	./$(BUILD)/benchmarks/bench_convergence
 	./$(BUILD)/benchmarks/bench_backends
 	./$(BUILD)/benchmarks/bench_lumped $(LUMPED_FLAGS)
 	./$(BUILD)/benchmarks/bench_cwt
