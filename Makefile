@@ -33,7 +33,7 @@ run: build
 	  echo "plots: out/default/response.png, out/default/analysis_*.png"; fi
 
 test: build
-	cd $(BUILD) && ctest --output-on-failure
+	cd $(BUILD) && ctest -j$(JOBS) --output-on-failure
 	$(MAKE) test-asan
 	$(MAKE) test-no-engines
 	$(MAKE) test-fuzz
@@ -49,12 +49,12 @@ fuzz: deps
 test-no-engines: deps
 	cmake -S . -B build-no-engines -DCMAKE_BUILD_TYPE=Release -DHD_WERROR=ON -DHD_WITH_ODE=OFF -DHD_WITH_BULLET=OFF -DHD_WITH_MUJOCO=OFF
 	cmake --build build-no-engines -j$(JOBS)
-	cd build-no-engines && ctest --output-on-failure
+	cd build-no-engines && ctest -j$(JOBS) --output-on-failure
 
 test-asan: deps
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHD_WERROR=ON -DHD_SANITIZE=ON
 	cmake --build $(ASAN_BUILD) -j$(JOBS)
-	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure
+	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest -j$(JOBS) --output-on-failure
 
 bench: build
 	./$(BUILD)/benchmarks/bench_trip

@@ -6,7 +6,7 @@ target_compile_definitions(bench_json PRIVATE BENCH_SOURCE_DIR="${CMAKE_SOURCE_D
                            BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
 add_executable(bench_trip bench_trip.c)
-target_link_libraries(bench_trip hoistdyn_core)
+target_link_libraries(bench_trip hoistdyn_core bench_json)
 add_executable(bench_backends bench_backends.c)
 target_link_libraries(bench_backends hoistdyn_backends hoistdyn_core)
 add_executable(bench_cwt bench_cwt.c)

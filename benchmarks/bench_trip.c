@@ -14,8 +14,7 @@
 #include <time.h>
 #include <unistd.h>
 
-#include <cjson/cJSON.h>
-
+#include "bench_json.h"
 #include "hd_run.h"
 
 #define MAX_REPEAT 1000
@@ -134,33 +133,16 @@ static void speed_row(const speed_cfg *c, char *buf, size_t len, int csv)
              r->factorizations + r->refactorizations);
 }
 
-/* Table 1 as benchmarks/results/trip.json (machine described), for later comparison. */
+/* Table 1 as benchmarks/results/bench_trip.json (machine described), for later comparison. */
 static void write_json(const speed_cfg *cfg, int n, int repeat)
 {
-    char model[256] = "unknown", line[512];
-    FILE *f = fopen("/proc/cpuinfo", "r");
-    while (f && fgets(line, sizeof line, f)) {
-        char *colon = strchr(line, ':');
-        if (strncmp(line, "model name", 10) == 0 && colon) {
-            snprintf(model, sizeof model, "%s", colon + 2);
-            model[strcspn(model, "\n")] = 0;
-            break;
-        }
-    }
-    if (f) fclose(f);
-    cJSON *doc = cJSON_CreateObject();
-    cJSON_AddStringToObject(doc, "benchmark", "trip");
-    cJSON_AddStringToObject(doc, "hoistdyn_version", HD_VERSION);
-    cJSON *mach = cJSON_AddObjectToObject(doc, "machine");
-    cJSON_AddStringToObject(mach, "cpu", model);
-    cJSON_AddNumberToObject(mach, "cpus_online", (double)sysconf(_SC_NPROCESSORS_ONLN));
-    struct utsname u;
-    if (uname(&u) == 0) cJSON_AddStringToObject(mach, "kernel", u.release);
+    cJSON *doc = bench_json_new("bench_trip", "full default trip per configuration: CPU and wall medians");
+    if (!doc) return;
     cJSON_AddNumberToObject(doc, "repetitions", repeat);
-    cJSON *rows = cJSON_AddArrayToObject(doc, "configurations");
+    cJSON *rows = bench_json_table(doc, "speed", "no rope fields, default h");
     for (int c = 0; c < n; c++) {
         const hd_run_result *r = &cfg[c].last;
-        cJSON *row = cJSON_CreateObject();
+        cJSON *row = bench_json_row(rows);
         cJSON_AddNumberToObject(row, "N_u", cfg[c].n);
         cJSON *ny = cJSON_AddArrayToObject(row, "N_y");
         for (int k = 0; k < 4; k++) cJSON_AddItemToArray(ny, cJSON_CreateNumber(cfg[c].hoist.N_y[k]));
@@ -171,17 +153,8 @@ static void write_json(const speed_cfg *cfg, int n, int repeat)
         cJSON_AddNumberToObject(row, "wall_median_s", cfg[c].median);
         cJSON_AddNumberToObject(row, "steps", (double)r->stats.steps);
         cJSON_AddNumberToObject(row, "newton_per_step", (double)r->stats.newton_iterations / (double)r->stats.steps);
-        cJSON_AddItemToArray(rows, row);
     }
-    char *text = cJSON_Print(doc);
-    mkdir("benchmarks/results", 0777);
-    FILE *o = fopen("benchmarks/results/trip.json", "w");
-    if (o) {
-        fputs(text, o);
-        fclose(o);
-        printf("  (also in benchmarks/results/trip.json)\n");
-    }
-    free(text);
+    if (bench_json_write(doc, NULL) == 0) printf("  (also in benchmarks/results/bench_trip.json)\n");
     cJSON_Delete(doc);
 }
 
