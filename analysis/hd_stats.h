@@ -1,8 +1,8 @@
-/* hd_stats.h - vibration statistics of the rope fields (MODEL.md section 9, the paper's
+/* hd_stats.h - vibration statistics of the rope fields (docs/analysis.md, the paper's
  * Figures 16, 17 and 20): the largest longitudinal amplitude along each side of the loop versus
  * time, the "dangerous section" histogram, and Q_total / S_total.
  *
- * The loop axis of one side (MODEL.md 9): 0 at the drum end of the lifting rope, 0.5 at the
+ * The loop axis of one side (docs/analysis.md): 0 at the drum end of the lifting rope, 0.5 at the
  * conveyance, 1 at the pulley end of the compensating rope. The left side (C1) is sections 1
  * and 2, the right side (C2) sections 4 and 3. In the fields (hd_observe.h) every section's
  * xi runs from its reeling end to its conveyance: drum -> car for 1 and 4, pulley -> car for
@@ -46,7 +46,7 @@ void hd_envelope_at(const hd_field_view *f, int k, hd_side_max out[2]);
 
 /* The histogram over nbins equal bins of [0, 1] of the position of the largest |u| of each side,
  * one count per time sample; bin b covers [b, b + 1) / nbins and the last bin includes 1.
- * count_left, count_right: nbins entries each, overwritten. MODEL.md's 100 segments per rope
+ * count_left, count_right: nbins entries each, overwritten. the paper's 100 segments per rope
  * are nbins = 200. */
 hd_status hd_dangerous_sections(const hd_field_view *f, int nbins, long *count_left, long *count_right,
                                 hd_error *err);

@@ -2,7 +2,7 @@
  * the native bodies (the derivation is in docs/model.md).
  *
  * On xi = x / l the material derivative is D/Dt = d/dt + (v / l)(1 - xi) d/dxi, and the
- * Galerkin projection of MODEL.md section 6 with test functions phi_i(xi) gives, per family,
+ * Galerkin projection of docs/model.md with test functions phi_i(xi) gives, per family,
  *     M = rho l A
  *     C = 2 rho v B + c l A
  *     K = (EA / l) D  [u]   or  (T0 D + T1 D1) / l  [y]

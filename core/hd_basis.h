@@ -1,5 +1,5 @@
 /* hd_basis.h - assumed-mode trial functions on xi = x / l(t) in [0, 1] and the constant
- * Galerkin integrals built from them (MODEL.md section 7).
+ * Galerkin integrals built from them (docs/model.md).
  *
  * Each family is the paper's trigonometric set (Appendix D) plus a few low-order
  * "end-slope" functions. The paper's functions all have zero slope at the body end(s), so a

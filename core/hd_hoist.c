@@ -3,7 +3,7 @@
 #include <math.h>
 #include <string.h>
 
-/* Fills an hd_frame from the motion profile (MODEL.md 3 and 5). */
+/* Fills an hd_frame from the motion profile (docs/model.md). */
 static void hoist_kinematics(const void *ctx, double t, hd_frame *fr)
 {
     const hd_hoist *h = ctx;

@@ -1,9 +1,9 @@
-/* hd_hoist.h - the traction hoist of MODEL.md built from a scenario: four rope sections
+/* hd_hoist.h - the traction hoist of docs/model.md built from a scenario: four rope sections
  * (two in the traditional variant), the conveyances and the pulley (native backend), the
  * drum's motion and excitation, the quasi-static pre-stress and the outputs derived from a
  * state (static and total displacements, tensions).
  *
- * Sections are measured from their reeling end (MODEL.md 4): 1 drum -> C1, 2 pulley -> C1,
+ * Sections are measured from their reeling end (docs/model.md): 1 drum -> C1, 2 pulley -> C1,
  * 3 pulley -> C2, 4 drum -> C2. Body coordinates are displacements from the nominal motion,
  * vertical ones positive upwards, the pulley rotation positive counter-clockwise (C1 on the
  * left), so the pulley's tangent points move by U_p -/+ r_p Theta_p. */

@@ -1,5 +1,5 @@
 /* hd_integrator.h - generalized-alpha for the index-3 DAE of hd_model (Arnold and Bruls,
- * Multibody Syst. Dyn. 18:185-202, 2007; MODEL.md section 8).
+ * Multibody Syst. Dyn. 18:185-202, 2007; docs/model.md).
  *
  * Per step the unknowns q_{n+1}, lambda_{n+1} solve equilibrium and constraints at t_{n+1};
  * Newton runs on the matrix [beta h^2 S_t, G^T; G, 0] (dynamic rows scaled by beta h^2, so

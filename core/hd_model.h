@@ -1,4 +1,4 @@
-/* hd_model.h - the discretised hoist as a constrained mechanical system (MODEL.md 6-7):
+/* hd_model.h - the discretised hoist as a constrained mechanical system (docs/model.md):
  *
  *     M(t) q'' + C(t) q' + K(t) q + f(q, t) = Q(t) + G^T lambda,     G q = g(t)
  *
@@ -143,7 +143,7 @@ typedef struct {
 hd_status hd_step_matrices_alloc(hd_step_matrices *sm, const hd_model *m);
 void hd_step_matrices_free(hd_step_matrices *sm, const hd_model *m);
 
-/* Fills the linear matrices for frame fr (MODEL.md 6 mapped onto xi; docs/model.md). */
+/* Fills the linear matrices for frame fr (mapped onto xi, docs/model.md). */
 void hd_assemble_linear(const hd_model *m, const hd_frame *fr, hd_step_matrices *sm);
 
 /* Nonlinear forces f(q) and (if want_tangent) their tangent into sm->fn, sm->Kn. */

@@ -1,4 +1,4 @@
-/* hd_profile.c - trapezoidal and S-curve motion profiles (MODEL.md section 3).
+/* hd_profile.c - trapezoidal and S-curve motion profiles (docs/model.md).
  *
  * Both shapes share one description: the acceleration phase is a jerk ramp of t_jerk up to
  * a_peak, a stretch at a_peak, and a jerk ramp down to zero acceleration at v_max (for the

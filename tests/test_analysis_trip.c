@@ -1,4 +1,4 @@
-/* The paper's pulley-damping comparison (MODEL.md 10, Figures 12, 16, 17, 20) on the default
+/* The paper's pulley-damping comparison (docs/studies.md, Figures 12, 16, 17, 20) on the default
  * trip, analysed in memory through the analysis library: with c_p = 2e5 N s/m Q_total and
  * S_total fall against c_p = 0; the ascending conveyance's dominant frequencies (the largest
  * wavelet energy while accelerating and at resonance, and the spectrum's peaks) are printed
@@ -78,7 +78,7 @@ static void free_trip(trip *tr)
     hd_run_result_free(&tr->res);
 }
 
-/* Resonance times predicted by the frozen modal analysis (MODEL.md 9): where the excitation
+/* Resonance times predicted by the frozen modal analysis (docs/analysis.md): where the excitation
  * frequency f_e(t) = v(t) / (2 pi R_d) crosses one of the first three longitudinal natural
  * frequencies, located on a 0.5 s grid and refined linearly. */
 #define MAX_CROSS 16

@@ -4,7 +4,7 @@
  * Nothing here shares code with core/: every value comes from a closed form
  * (transcendental roots, Bessel functions) or from the exact dynamic-stiffness
  * method, so that a test comparing the simulator against hd_ref compares two
- * independent derivations of the physics in /work/shared/MODEL.md.
+ * independent derivations of the physics of docs/model.md.
  *
  * Conventions: SI units, frequencies returned in Hz, sorted ascending,
  * repeated for multiple roots. All functions return 0 on success and a
@@ -15,7 +15,7 @@
 #define HD_REF_H
 
 /*
- * Frozen-length longitudinal model of the rope loop (MODEL.md sections 1, 11).
+ * Frozen-length longitudinal model of the rope loop (docs/model.md).
  * rho and EA are of the whole 4-rope section (38.24 kg/m, 7.383e8 N).
  * l[0]: drum -> C1, l[1]: C1 -> left tangent point of the pulley,
  * l[2]: right tangent point -> C2, l[3]: C2 -> drum.

@@ -1,7 +1,7 @@
 /*
  * test_ref.c: self-check of the hd_ref reference library.
  *
- * Each reference is checked against published numbers (MODEL.md 11) and
+ * Each reference is checked against published numbers (the paper's Table and tests/ref) and
  * against a second, independent route: a lumped-mass finite-element model
  * (second-order finite differences) whose eigenvalues are counted by
  * Sylvester's law of inertia on a banded LDL^T, the Bessel determinant in
@@ -38,7 +38,7 @@ static double section_EA(void)
     return 4.0 * 1.02e11 * PI * 0.048 * 0.048 / 4.0;
 }
 
-/* The loop when C1's lifting rope is l1 (MODEL.md 3): s = 853 - l1,
+/* The loop when C1's lifting rope is l1 (docs/model.md): s = 853 - l1,
  * l4 = 30 + s, l2 = 883 - l1, l3 = 883 - l4. */
 static hd_ref_loop loop_at(double l1, int tensioned)
 {
@@ -258,7 +258,7 @@ static void test_loop_values(void)
     int rc = hd_ref_loop_frequencies(&p, 3, f);
     for (int i = 0; i < 3; i++) {
         CHECK(rc == 0 && rel(f[i], model[i]) < 5e-6,
-              "tensioned start f%d = %.10f Hz (MODEL.md %.5f)", i + 1, f[i],
+              "tensioned start f%d = %.10f Hz (published %.5f)", i + 1, f[i],
               model[i]);
         CHECK(rc == 0 && fabs(f[i] - proto[i]) < 0.6e-7,
               "tensioned start f%d matches prototype %.7f", i + 1, proto[i]);
@@ -268,7 +268,7 @@ static void test_loop_values(void)
     rc = hd_ref_loop_frequencies(&q, 2, f);
     for (int i = 0; i < 2; i++)
         CHECK(rc == 0 && rel(f[i], trad[i]) < 5e-6,
-              "traditional start f%d = %.10f Hz (MODEL.md %.5f)", i + 1, f[i],
+              "traditional start f%d = %.10f Hz (published %.5f)", i + 1, f[i],
               trad[i]);
 }
 
