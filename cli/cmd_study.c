@@ -498,9 +498,10 @@ int cmd_study(int argc, char **argv)
         progress(r, "reports");
         hd_report_opts o;
         hd_report_default_opts(&o);
-        static const char *folders[] = {"variants/tensioned", "variants/traditional", "terminal-tension", "terminal-tension/ft-7e4",
-                                        "terminal-tension/ft-1e5", "terminal-tension/ft-1.5e5", "terminal-tension/ft-2e5", "pulley-damping/cp-0", "pulley-damping/cp-5e4", "pulley-damping/cp-2e5",
-                                        "damping-sweep", "running-speed"};
+        static const char *folders[] = {"variants/tensioned",      "variants/traditional",     "terminal-tension",
+                                        "terminal-tension/ft-7e4", "terminal-tension/ft-1e5",  "terminal-tension/ft-1.5e5",
+                                        "terminal-tension/ft-2e5", "pulley-damping/cp-0",      "pulley-damping/cp-5e4",
+                                        "pulley-damping/cp-2e5",   "damping-sweep",            "running-speed"};
         for (size_t k = 0; k < sizeof folders / sizeof folders[0] && rc == 0; k++) {
             char d[4200];
             snprintf(d, sizeof d, "%s/%s", a.out, folders[k]);
