@@ -153,6 +153,13 @@ else
 fi
 run study paper --out bad3 --damping-values=-1,0
 if [ $rc -eq 2 ] && [ ! -e bad3 ] && grep -q 'pulley.c_p' err.txt; then ok "study --damping-values -1,0: exit 2"; else fail "study --damping-values -1,0: exit $rc, '$(first_err)'"; fi
+run study paper --out fails "${SHORT[@]}" --set numerics.newton_max_iter=1 --points 5 --speeds 1.5,2 --damping-values 0,2e5 -q
+if [ $rc -eq 1 ] && [ ! -e fails/study.json ] && [ ! -e fails/claims.json ] && grep -q 'step failed (status 1)' err.txt &&
+   grep -q 'failed\|diverge\|Newton' err.txt; then
+    ok "study with a failing run: exit 1, the step named, no study.json or claims"
+else
+    fail "study with a failing run: exit $rc, stderr '$(first_err)'"
+fi
 run study other
 if [ $rc -eq 2 ] && grep -q "expected the study's name: paper" err.txt; then ok "study other: exit 2"; else fail "study other: exit $rc"; fi
 
