@@ -14,9 +14,9 @@ static void usage(FILE *f)
     fprintf(f,
             "Usage: hoistdyn report DIR [options]\n"
             "Writes DIR/report.html: one self-contained HTML file (figures inline as SVG, no network)\n"
-            "for a run folder (hoistdyn run), a sweep folder (hoistdyn sweep) or a study folder\n"
-            "(hoistdyn study, or any folder holding run or sweep folders). docs/report.md lists the\n"
-            "figures of each kind.\n\n"
+            "for a run folder (hoistdyn run), a sweep folder (hoistdyn sweep), a resonance map\n"
+            "(hoistdyn modes --along --out) or a study folder (hoistdyn study, or any folder holding\n"
+            "run or sweep folders). docs/report.md lists the figures of each kind.\n\n"
             "      --linear-power     scalograms in linear normalised power (default: dB)\n"
             "      --db-range DB      dB shown below the largest power (40)\n"
             "      --no-modes         leave out the natural frequencies along the trip (a run)\n"

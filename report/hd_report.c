@@ -91,12 +91,14 @@ static void free_list(char **l, int n)
 
 static int is_run(const char *d) { return has(d, "timeseries.csv"); }
 static int is_sweep(const char *d) { return has(d, "sweep.csv"); }
+static int is_modes(const char *d) { return has(d, "modes_along.csv"); }
 
 hd_folder_kind hd_report_kind(const char *dir)
 {
     if (is_run(dir)) return HD_FOLDER_RUN;
     if (has(dir, "study.json")) return HD_FOLDER_STUDY;
     if (is_sweep(dir)) return HD_FOLDER_SWEEP;
+    if (is_modes(dir)) return HD_FOLDER_MODES;
     int n1, n2;
     char **a = subfolders(dir, is_run, &n1), **b = subfolders(dir, is_sweep, &n2);
     free_list(a, n1), free_list(b, n2);
@@ -105,7 +107,7 @@ hd_folder_kind hd_report_kind(const char *dir)
 
 const char *hd_report_kind_name(hd_folder_kind k)
 {
-    static const char *n[] = {"run", "sweep", "study", "unknown"};
+    static const char *n[] = {"run", "sweep", "study", "modes", "unknown"};
     return n[k];
 }
 
@@ -233,6 +235,11 @@ static hd_status study_generic(hd_strbuf *b, const char *dir, hd_error *err)
         hd_html_heading(b, 2, slash ? slash + 1 : sweeps[k]);
         rc = hd_report_sweep_section(b, sweeps[k], err);
     }
+    int nm;
+    char **modes = subfolders(dir, is_modes, &nm);
+    if (nm && rc == HD_OK) hd_html_heading(b, 2, "Natural frequencies along the trip");
+    for (int k = 0; k < nm && rc == HD_OK; k++) rc = hd_report_modes_section(b, modes[k], err);
+    free_list(modes, nm);
     free_list(runs, nr), free_list(sweeps, ns);
     return rc;
 }
@@ -247,12 +254,16 @@ hd_status hd_report_build(const char *dir, const hd_report_opts *o, hd_strbuf *b
     switch (kind) {
     case HD_FOLDER_UNKNOWN:
         return hd_error_set(err, HD_EINPUT,
-                            "%s: not a run, sweep or study folder (expected timeseries.csv, sweep.csv, study.json, or subfolders "
-                            "holding them)",
+                            "%s: not a run, sweep, modes or study folder (expected timeseries.csv, sweep.csv, modes_along.csv, "
+                            "study.json, or subfolders holding them)",
                             dir);
     case HD_FOLDER_RUN:
         hd_html_begin(b, title, sub);
         rc = hd_report_run_sections(b, dir, o, err);
+        break;
+    case HD_FOLDER_MODES:
+        hd_html_begin(b, title, sub);
+        rc = hd_report_modes_section(b, dir, err);
         break;
     case HD_FOLDER_SWEEP: {
         hd_html_begin(b, title, sub);

@@ -16,10 +16,11 @@ typedef struct {
 
 void hd_report_default_opts(hd_report_opts *o);
 
-typedef enum { HD_FOLDER_RUN, HD_FOLDER_SWEEP, HD_FOLDER_STUDY, HD_FOLDER_UNKNOWN } hd_folder_kind;
+typedef enum { HD_FOLDER_RUN, HD_FOLDER_SWEEP, HD_FOLDER_STUDY, HD_FOLDER_MODES, HD_FOLDER_UNKNOWN } hd_folder_kind;
 
-/* What a folder holds: timeseries.csv is a run, sweep.csv a sweep, study.json or subfolders
- * that are runs or sweeps a study. */
+/* What a folder holds: timeseries.csv is a run, sweep.csv a sweep, modes_along.csv the
+ * resonance map of `modes --along`, study.json or subfolders that are runs or sweeps a
+ * study. */
 hd_folder_kind hd_report_kind(const char *dir);
 const char *hd_report_kind_name(hd_folder_kind k);
 

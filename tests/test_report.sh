@@ -128,11 +128,16 @@ check_figure sw/report.html "largest lateral displacement" 6
 xl=$(svg_titled sw/report.html "Q_total: sum of squares" | grep -o '<text class="xlabel"[^>]*>[^<]*' | sed 's/.*>//')
 if [[ $xl == pulley.c_p* ]]; then ok "sweep report: x axis is the swept key ($xl)"; else fail "sweep report: x label '$xl'"; fi
 
+run modes --along "${SHORT[@]}" --out m
+run report m -q
+split_svgs m/report.html
+check_figure m/report.html "longitudinal natural frequencies along the trip, V_max = 2 m/s" 50
+
 # ---- 3. bad input ---------------------------------------------------------------------------
 
 mkdir empty
 run report empty
-if [ $rc -eq 2 ] && [ ! -e empty/report.html ] && grep -q 'not a run, sweep or study folder' err.txt; then
+if [ $rc -eq 2 ] && [ ! -e empty/report.html ] && grep -q 'not a run, sweep, modes or study folder' err.txt; then
     ok "report of an empty folder: exit 2, nothing written"
 else
     fail "report of an empty folder: exit $rc, stderr '$(first_err)'"
