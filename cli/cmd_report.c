@@ -9,6 +9,10 @@
 #include "commands.h"
 #include "hd_report.h"
 
+/* As in cmd_modes.c: the frozen modal analyses along the trip are small, and OpenBLAS threads
+ * only compete with each other (and with other processes) for the cores. */
+extern void openblas_set_num_threads(int n) __attribute__((weak));
+
 static void usage(FILE *f)
 {
     fprintf(f,
@@ -27,6 +31,7 @@ static void usage(FILE *f)
 
 int report_write(const char *dir, const hd_report_opts *o, int quiet)
 {
+    if (openblas_set_num_threads) openblas_set_num_threads(1);
     hd_strbuf b = {0};
     hd_error err = {0};
     if (hd_report_build(dir, o, &b, &err) != HD_OK) {
