@@ -20,6 +20,7 @@
 #include "cli_common.h"
 #include "commands.h"
 #include "hd_claims.h"
+#include "hd_report_parts.h"
 
 extern char **environ;
 
@@ -29,7 +30,7 @@ extern char **environ;
 typedef struct {
     scenario_args sa;
     const char *out, *damping, *speeds_text;
-    int points, jobs, quiet, reports;
+    int points, jobs, quiet, reports, claims_only;
     double speeds[16];
     char speed_text[16][32];
     int n_speeds;
@@ -52,6 +53,8 @@ static void usage(FILE *f)
             "      --speeds LIST         V_max of the running-speed study, comma-separated (12,13.66,15)\n"
             "  -j, --jobs N              worker processes of the sweeps (one per core)\n"
             "      --no-reports          leave out the HTML reports\n"
+            "      --claims-only         run nothing: judge the claims (and write the reports) of the\n"
+            "                            study already in --out, e.g. after a change of the rules\n"
             "  -q, --quiet               no progress lines on stdout\n"
             "  -h, --help                this text\n\n"
             "Exit status: 0 done, 1 a step failed (its message says which and why), 2 bad input\n"
@@ -111,11 +114,12 @@ static int check_key(const study_args *a, const char *opt, const char *key, cons
 
 static int parse_args(int argc, char **argv, study_args *a)
 {
-    enum { O_POINTS = 256, O_DAMPING, O_SPEEDS, O_NOREPORTS };
+    enum { O_POINTS = 256, O_DAMPING, O_SPEEDS, O_NOREPORTS, O_CLAIMS };
     static const struct option opts[] = {{"out", required_argument, NULL, 'o'},       {"set", required_argument, NULL, 's'},
                                          {"points", required_argument, NULL, O_POINTS}, {"damping-values", required_argument, NULL, O_DAMPING},
                                          {"speeds", required_argument, NULL, O_SPEEDS}, {"jobs", required_argument, NULL, 'j'},
                                          {"no-reports", no_argument, NULL, O_NOREPORTS}, {"quiet", no_argument, NULL, 'q'},
+                                         {"claims-only", no_argument, NULL, O_CLAIMS},
                                          {"help", no_argument, NULL, 'h'},             {NULL, 0, NULL, 0}};
     memset(a, 0, sizeof *a);
     a->out = "out/paper", a->damping = "0:8e5:1e4", a->speeds_text = "12,13.66,15", a->points = 100, a->reports = 1;
@@ -144,6 +148,7 @@ static int parse_args(int argc, char **argv, study_args *a)
             }
             break;
         case O_NOREPORTS: a->reports = 0; break;
+        case O_CLAIMS: a->claims_only = 1; break;
         case 'q': a->quiet = 1; break;
         case 'h': usage(stdout); return -1;
         default: usage(stderr); return EXIT_USAGE;
@@ -446,6 +451,61 @@ static void print_claims(const cJSON *doc)
     }
 }
 
+/* Every study, then study.json: what was run, for the claims and the reports. */
+static int run_studies(runner *r, const study_args *a)
+{
+    remove(r->log);
+    cJSON *st = cJSON_CreateObject();
+    cJSON_AddStringToObject(st, "hoistdyn_version", HD_VERSION);
+    cJSON_AddStringToObject(st, "study", "paper");
+    cJSON *sets = cJSON_AddArrayToObject(st, "set");
+    for (int k = 0; k < a->sa.n_sets; k++) cJSON_AddItemToArray(sets, cJSON_CreateString(a->sa.sets[k]));
+    cJSON_AddNumberToObject(st, "points", a->points);
+    cJSON_AddStringToObject(st, "damping_values", a->damping);
+    cJSON_AddStringToObject(st, "speeds", a->speeds_text);
+    int rc = studies(r, cJSON_AddArrayToObject(st, "studies"));
+    cJSON_AddNumberToObject(st, "simulation_wall_time_s", elapsed(r));
+    if (rc) {
+        cJSON_Delete(st);
+        return rc;
+    }
+    return atomic_write_json(a->out, "study.json", st) ? EXIT_FAILED : 0;
+}
+
+/* report.html in every run and sweep folder study.json names, then the study's own. */
+static int write_reports(const char *out)
+{
+    hd_report_opts o;
+    hd_report_default_opts(&o);
+    char p[4200];
+    snprintf(p, sizeof p, "%s/study.json", out);
+    hd_error err = {0};
+    cJSON *st = hd_read_json(p, &err);
+    if (!st) {
+        fprintf(stderr, "hoistdyn study: %s\n", err.msg);
+        return EXIT_FAILED;
+    }
+    int rc = 0;
+    const cJSON *e, *run;
+    cJSON_ArrayForEach(e, cJSON_GetObjectItemCaseSensitive(st, "studies"))
+    {
+        const cJSON *sw = cJSON_GetObjectItemCaseSensitive(e, "sweep");
+        if (cJSON_IsString(sw) && rc == 0) {
+            snprintf(p, sizeof p, "%s/%s", out, sw->valuestring);
+            rc = report_write(p, &o, 1);
+        }
+        cJSON_ArrayForEach(run, cJSON_GetObjectItemCaseSensitive(e, "runs"))
+        {
+            const cJSON *d = cJSON_GetObjectItemCaseSensitive(run, "dir");
+            if (!cJSON_IsString(d) || rc) continue;
+            snprintf(p, sizeof p, "%s/%s", out, d->valuestring);
+            rc = report_write(p, &o, 1);
+        }
+    }
+    cJSON_Delete(st);
+    return rc ? rc : report_write(out, &o, 1);
+}
+
 int cmd_study(int argc, char **argv)
 {
     study_args a;
@@ -462,25 +522,20 @@ int cmd_study(int argc, char **argv)
         return EXIT_FAILED;
     }
     r->exe[n] = 0;
-    if (make_dirs(a.out)) {
+    char sj[4200];
+    snprintf(sj, sizeof sj, "%s/study.json", a.out);
+    if (a.claims_only && access(sj, R_OK) != 0) {
+        fprintf(stderr, "hoistdyn study: --claims-only: %s holds no study (no study.json)\n", a.out);
+        free(r);
+        return EXIT_USAGE;
+    }
+    if (!a.claims_only && make_dirs(a.out)) {
         fprintf(stderr, "hoistdyn study: cannot create %s: %s\n", a.out, strerror(errno));
         free(r);
         return EXIT_FAILED;
     }
     snprintf(r->log, sizeof r->log, "%s/study.log", a.out);
-    remove(r->log);
-    cJSON *st = cJSON_CreateObject();
-    cJSON_AddStringToObject(st, "hoistdyn_version", HD_VERSION);
-    cJSON_AddStringToObject(st, "study", "paper");
-    cJSON *sets = cJSON_AddArrayToObject(st, "set");
-    for (int k = 0; k < a.sa.n_sets; k++) cJSON_AddItemToArray(sets, cJSON_CreateString(a.sa.sets[k]));
-    cJSON_AddNumberToObject(st, "points", a.points);
-    cJSON_AddStringToObject(st, "damping_values", a.damping);
-    cJSON_AddStringToObject(st, "speeds", a.speeds_text);
-    rc = studies(r, cJSON_AddArrayToObject(st, "studies"));
-    cJSON_AddNumberToObject(st, "simulation_wall_time_s", elapsed(r));
-    if (rc == 0 && atomic_write_json(a.out, "study.json", st)) rc = EXIT_FAILED;
-    else if (rc) cJSON_Delete(st);
+    rc = a.claims_only ? 0 : run_studies(r, &a);
     hd_error err = {0};
     cJSON *claims = rc == 0 ? hd_claims_evaluate(a.out, &err) : NULL;
     if (rc == 0 && !claims) {
@@ -496,23 +551,7 @@ int cmd_study(int argc, char **argv)
     free(csv);
     if (rc == 0 && a.reports) {
         progress(r, "reports");
-        hd_report_opts o;
-        hd_report_default_opts(&o);
-        static const char *folders[] = {"variants/tensioned",      "variants/traditional",     "terminal-tension",
-                                        "terminal-tension/ft-7e4", "terminal-tension/ft-1e5",  "terminal-tension/ft-1.5e5",
-                                        "terminal-tension/ft-2e5", "pulley-damping/cp-0",      "pulley-damping/cp-5e4",
-                                        "pulley-damping/cp-2e5",   "damping-sweep",            "running-speed"};
-        for (size_t k = 0; k < sizeof folders / sizeof folders[0] && rc == 0; k++) {
-            char d[4200];
-            snprintf(d, sizeof d, "%s/%s", a.out, folders[k]);
-            rc = report_write(d, &o, 1);
-        }
-        for (int k = 0; k < a.n_speeds && rc == 0; k++) {
-            char d[4200];
-            snprintf(d, sizeof d, "%s/running-speed/v-%s", a.out, a.speed_text[k]);
-            rc = report_write(d, &o, 1);
-        }
-        if (rc == 0) rc = report_write(a.out, &o, 1);
+        rc = write_reports(a.out);
     }
     if (rc == 0 && !a.quiet) printf("hoistdyn study paper: done in %.1f s; %s/report.html, claims.json, claims.csv\n", elapsed(r), a.out);
     free(r);

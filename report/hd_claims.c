@@ -474,10 +474,12 @@ static void claim_dangerous(cJSON *list, const study_ctx *s)
             n = -1;
             break;
         }
-        int cb = hd_csv_find(&t, "bin_centre"), cl = hd_csv_find(&t, "fraction_left"), cr = hd_csv_find(&t, "fraction_right");
+        /* the counts, not the rounded fractions: the share is then exact, and a share on the
+         * threshold is judged the same on every machine */
+        int cb = hd_csv_find(&t, "bin_centre"), cl = hd_csv_find(&t, "count_left"), cr = hd_csv_find(&t, "count_right");
         double zone[3] = {0, 0, 0}, tot = 0;
         for (int r = 0; cb >= 0 && cl >= 0 && cr >= 0 && r < t.nrow; r++) {
-            double x = hd_csv_at(&t, r, cb), f = (hd_csv_at(&t, r, cl) + hd_csv_at(&t, r, cr)) / 2;
+            double x = hd_csv_at(&t, r, cb), f = hd_csv_at(&t, r, cl) + hd_csv_at(&t, r, cr);
             tot += f;
             if (x <= 0.05) zone[0] += f;
             else if (fabs(x - 0.5) <= 0.05) zone[1] += f;

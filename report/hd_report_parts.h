@@ -1,4 +1,5 @@
-/* hd_report_parts.h - the sections the report pages are made of (internal to report/). */
+/* hd_report_parts.h - the sections the report pages are made of (internal to report/; the
+ * study command reads study.json with hd_read_json too). */
 #ifndef HD_REPORT_PARTS_H
 #define HD_REPORT_PARTS_H
 

@@ -196,6 +196,16 @@ check_figure st/report.html "ascending conveyance C1: dynamic longitudinal displ
 check_figure st/report.html "longitudinal natural frequencies along the trip, V_max = 2 m/s" 50
 check_figure st/report.html "Q_total: sum of squares" 3
 
+rm st/claims.json st/claims.csv
+run study paper --out st --claims-only -q
+if [ $rc -eq 0 ] && [ "$(grep -o '"verdict"' st/claims.json 2>/dev/null | wc -l)" -eq 10 ]; then
+    ok "study --claims-only: the claims judged again from the folder"
+else
+    fail "study --claims-only: exit $rc, stderr '$(first_err)'"
+fi
+run study paper --out empty --claims-only
+if [ $rc -eq 2 ] && grep -q 'holds no study' err.txt; then ok "study --claims-only on a folder without a study: exit 2"; else fail "study --claims-only on empty: exit $rc"; fi
+
 # ---- 5. the study's report in headless Chromium --------------------------------------------
 
 browser=$(command -v chromium || command -v chromium-browser || true)
