@@ -10,6 +10,7 @@ endif()
 
 option(HD_WERROR "Treat compiler warnings as errors" OFF)
 option(HD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HD_WITH_MPI "hoistdyn sweep spreads its runs over MPI ranks under mpirun (Open MPI)" OFF)
 # The time step is a few small dense kernels: the vector width of the build machine makes it
 # about twice as fast. Turn off for a binary that must run on older processors.
 option(HD_NATIVE "Optimise for the processor of the build machine (-march=native)" ON)
@@ -42,6 +43,9 @@ find_library(COLAMD_LIBRARY colamd REQUIRED)
 find_library(BTF_LIBRARY btf REQUIRED)
 find_library(SSCONFIG_LIBRARY suitesparseconfig REQUIRED)
 find_package(LAPACK REQUIRED)
+if(HD_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS C)   # MPIEXEC_EXECUTABLE: also the tests' mpirun
+endif()
 
 include(GNUInstallDirs)
 set(HD_PLUGIN_BUILD_DIR ${CMAKE_BINARY_DIR}/plugins)
@@ -51,6 +55,7 @@ add_subdirectory(core)
 add_subdirectory(backends)
 add_subdirectory(ode_plugin)
 add_subdirectory(bullet_plugin)
+add_subdirectory(mujoco_plugin)
 add_subdirectory(analysis)
 add_subdirectory(report)
 add_subdirectory(cli)

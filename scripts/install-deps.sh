@@ -11,8 +11,10 @@ packages=(
   libfftw3-dev                       # FFT and wavelet analysis (analysis/)
   libode-dev                         # ODE backend plugin (optional: skipped when absent)
   libbullet-dev                      # Bullet backend plugins (optional: skipped when absent)
+  libmujoco-dev                      # MuJoCo backend plugin (optional: skipped when absent)
   gnuplot-nox                        # plots of a run (optional at run time)
   chromium imagemagick               # tests only: the HTML report opened headless, its screenshot checked
+  libopenmpi-dev openmpi-bin         # campaigns over MPI ranks (-DHD_WITH_MPI=ON, make build)
 )
 
 missing=()
