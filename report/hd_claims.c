@@ -196,23 +196,25 @@ static void claim_tensioned_less(cJSON *list, const study_ctx *s)
     verdict(&c, l1 + l2 + l3 == 3 ? HD_HOLDS : l1 + l2 + l3 ? HD_HOLDS_IF : HD_FAILS, cond);
 }
 
+/* The first longitudinal frequencies at t = 0, as many of U1..U3 as modes --along reported
+ * (it reports the families the excitation can reach); how many, or -1. */
 static int first_freqs(const char *modes_dir, double f[3])
 {
     char p[4200];
     hd_path(p, sizeof p, "%s/modes_along.csv", modes_dir);
     hd_csv t;
     hd_error err = {0};
-    if (hd_csv_read(p, &t, &err) != HD_OK) return -1;
-    int ok = t.nrow > 0;
+    if (hd_table_read(p, &t, &err) != HD_OK) return -1;
+    int n = 0;
     for (int k = 0; k < 3; k++) {
         char col[16];
         snprintf(col, sizeof col, "U%d_Hz", k + 1);
         int c = hd_csv_find(&t, col);
-        f[k] = c >= 0 && ok ? hd_csv_at(&t, 0, c) : NAN;
-        ok &= c >= 0;
+        f[k] = c >= 0 && t.nrow > 0 ? hd_csv_at(&t, 0, c) : NAN;
+        if (c >= 0 && t.nrow > 0 && isfinite(f[k]) && n == k) n++;
     }
     hd_csv_free(&t);
-    return ok ? 0 : -1;
+    return n > 0 ? n : -1;
 }
 
 static void claim_frequencies(cJSON *list, const study_ctx *s)
@@ -226,13 +228,14 @@ static void claim_frequencies(cJSON *list, const study_ctx *s)
     double ft[3], fr[3];
     hd_path(p1, sizeof p1, "%s/variants/modes-tensioned", s->dir);
     hd_path(p2, sizeof p2, "%s/variants/modes-traditional", s->dir);
-    if (first_freqs(p1, ft) || first_freqs(p2, fr)) {
+    int na = first_freqs(p1, ft), nb = first_freqs(p2, fr), m = na < nb ? na : nb;
+    if (m < 1) {
         verdict(&c, HD_NOT_EVALUATED, "variants/modes-*/modes_along.csv missing");
         return;
     }
     int n = 0;
     char cond[200] = "higher only:";
-    for (int k = 0; k < 3; k++) {
+    for (int k = 0; k < m; k++) {
         char name[64];
         snprintf(name, sizeof name, "f%d tensioned", k + 1);
         measure(&c, name, ft[k], "Hz");
@@ -243,7 +246,8 @@ static void claim_frequencies(cJSON *list, const study_ctx *s)
             hd_strappend(cond, sizeof cond, " f%d", k + 1);
         }
     }
-    verdict(&c, n == 3 ? HD_HOLDS : n ? HD_HOLDS_IF : HD_FAILS, n && n < 3 ? cond : NULL);
+    if (m < 3) hd_strappend(cond, sizeof cond, " (of the %d families modes --along reported)", m);
+    verdict(&c, n == m ? HD_HOLDS : n ? HD_HOLDS_IF : HD_FAILS, n && n < m ? cond : NULL);
 }
 
 static void claim_terminal_tension(cJSON *list, const study_ctx *s)
@@ -388,7 +392,7 @@ static void claim_knee(cJSON *list, const study_ctx *s)
         verdict(&c, HD_NOT_EVALUATED, "damping-sweep/sweep.csv missing or with fewer than 3 values");
         return;
     }
-    double *x = hd_table_column(&t, "value"), *q = hd_table_column(&t, "Q_total");
+    double *x = hd_table_sweep_values(&t, NULL), *q = hd_table_column(&t, "Q_total");
     int n = t.nrow, imin = 0, i2 = -1;
     for (int k = 0; x && q && k < n; k++) {
         if (q[k] < q[imin]) imin = k;
@@ -433,7 +437,7 @@ static void claim_speed(cJSON *list, const study_ctx *s)
         verdict(&c, HD_NOT_EVALUATED, "running-speed/sweep.csv missing or with fewer than 2 values");
         return;
     }
-    double *x = hd_table_column(&t, "value"), *q = hd_table_column(&t, "Q_total"), *sd = hd_table_column(&t, "S_total");
+    double *x = hd_table_sweep_values(&t, NULL), *q = hd_table_column(&t, "Q_total"), *sd = hd_table_column(&t, "S_total");
     int falls = 0, n = t.nrow;
     char cond[300] = "falls only from";
     for (int k = 0; x && q && sd && k < n; k++) {

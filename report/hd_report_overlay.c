@@ -9,6 +9,7 @@
 #include "hd_html.h"
 #include "hd_report_parts.h"
 #include "hd_rundir.h"
+#include "hd_table.h"
 
 #define MAX_OVERLAY 8
 
@@ -118,7 +119,7 @@ hd_status hd_report_modes_section(hd_strbuf *b, const char *dir, hd_error *err)
     char p[4200];
     hd_path(p, sizeof p, "%s/modes_along.csv", dir);
     hd_csv t;
-    if (hd_csv_read(p, &t, err) != HD_OK) return err->status;
+    if (hd_table_read(p, &t, err) != HD_OK) return err->status;
     /* crossings.csv has words in it (U2, rising, cruise): read the numbers we need by hand */
     double cv[MAX_CROSS], ct[MAX_CROSS], cf[MAX_CROSS];
     int cm[MAX_CROSS], ch[MAX_CROSS], nc = 0;

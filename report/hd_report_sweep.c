@@ -52,7 +52,10 @@ hd_status hd_report_sweep_section(hd_strbuf *b, const char *dir, hd_error *err)
         cJSON_Delete(js);
         return err->status;
     }
-    double *x = hd_table_column(&t, "value");
+    const char *xname = NULL;
+    double *x = hd_table_sweep_values(&t, &xname);
+    if (!cJSON_IsString(param) && xname && strcmp(xname, "value"))
+        snprintf(xlabel, sizeof xlabel, "%s [its unit, docs/scenario.md]", xname);
     char about[300];
     snprintf(about, sizeof about, "Sweep of %s over %d values (%s/sweep.csv); every run analysed as hoistdyn analyze does.",
              cJSON_IsString(param) ? param->valuestring : "a key", t.nrow, dir);

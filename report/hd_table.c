@@ -59,7 +59,16 @@ hd_status hd_table_read(const char *path, hd_csv *t, hd_error *err)
         char *s = line;
         for (int c = 0; c < t->ncol; c++) {
             char *end = s;
-            if (*s == ',' || *s == 0) row[c] = NAN;
+            int text = !strcmp(t->name[c], "status") || !strcmp(t->name[c], "error");
+            if (text) {
+                /* a word, or a quoted text ("" inside for a quote) */
+                if (*end == '"')
+                    for (end++; *end && !(end[0] == '"' && end[1] != '"'); end += end[0] == '"' ? 2 : 1) {
+                    }
+                if (*end == '"') end++;
+                while (*end && *end != ',') end++;
+                row[c] = NAN;
+            } else if (*s == ',' || *s == 0) row[c] = NAN;
             else row[c] = strtod(s, &end);
             if ((*end != ',' && *end != 0) || (c < t->ncol - 1 && *end != ',') || (c == t->ncol - 1 && *end != 0)) {
                 st = hd_error_set(err, HD_EINPUT, "%s:%ld: column %d (%s): expected a number or an empty cell, got '%.40s'", path, lineno,
@@ -84,4 +93,13 @@ double *hd_table_column(const hd_csv *t, const char *name)
     double *v = malloc((size_t)t->nrow * sizeof *v);
     for (int r = 0; v && r < t->nrow; r++) v[r] = hd_csv_at(t, r, c);
     return v;
+}
+
+double *hd_table_sweep_values(const hd_csv *t, const char **name)
+{
+    int c = hd_csv_find(t, "value");
+    if (c < 0 && t->ncol > 1 && !strcmp(t->name[0], "run")) c = 1;
+    if (c < 0) return NULL;
+    if (name) *name = t->name[c];
+    return hd_table_column(t, t->name[c]);
 }
