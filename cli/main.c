@@ -44,7 +44,7 @@ int main(int argc, char **argv)
     }
     /* getopt names the program by argv[0] in its messages: "hoistdyn run: ..." */
     static char prog[64];
-    snprintf(prog, sizeof prog, "hoistdyn %s", cmd);
+    snprintf(prog, sizeof prog, "hoistdyn %s", hd_q(cmd));
     argv[1] = prog;
     if (!strcmp(cmd, "run")) return cmd_run(argc - 1, argv + 1);
     if (!strcmp(cmd, "modes")) return cmd_modes(argc - 1, argv + 1);
@@ -55,6 +55,6 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "report")) return cmd_report(argc - 1, argv + 1);
     if (!strcmp(cmd, "study")) return cmd_study(argc - 1, argv + 1);
     if (!strcmp(cmd, "conformance")) return cmd_conformance(argc - 1, argv + 1);
-    fprintf(stderr, "hoistdyn: unknown command '%s' (commands: run, modes, backends, compare, analyze, sweep, report, study, conformance; see hoistdyn --help)\n", cmd);
+    fprintf(stderr, "hoistdyn: unknown command '%s' (commands: run, modes, backends, compare, analyze, sweep, report, study, conformance; see hoistdyn --help)\n", hd_q(cmd));
     return EXIT_USAGE;
 }
