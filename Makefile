@@ -4,8 +4,8 @@
 #               its analysis (spectra, wavelet scalograms, envelopes, dangerous sections) and plots
 #   make test   the test suite, then once more under AddressSanitizer + UBSan
 #   make bench  the speed and accuracy benchmark tables, also as JSON in benchmarks/results/
-#               (LUMPED_FLAGS=--quick shortens the lumped-mass comparison to a smoke run)
-#   make bench  the speed and accuracy benchmark tables (make bench-campaign: design campaigns)
+#               (LUMPED_FLAGS=--quick shortens the lumped-mass comparison to a smoke run;
+#               make bench-campaign: design campaigns)
 # The main build has MPI campaigns (-DHD_WITH_MPI=ON); the sanitizer and no-engines builds do not.
 #   make fuzz   the fuzz targets, 1e6 executions each (scripts/fuzz.sh; make test runs 15 s each)
 JOBS ?= 2
@@ -33,7 +33,7 @@ run: build
 	  echo "plots: out/default/response.png, out/default/analysis_*.png"; fi
 
 test: build
-	cd $(BUILD) && ctest --output-on-failure
+	cd $(BUILD) && ctest -j$(JOBS) --output-on-failure
 	$(MAKE) test-asan
 	$(MAKE) test-no-engines
 	$(MAKE) test-fuzz
@@ -49,15 +49,16 @@ fuzz: deps
 test-no-engines: deps
 	cmake -S . -B build-no-engines -DCMAKE_BUILD_TYPE=Release -DHD_WERROR=ON -DHD_WITH_ODE=OFF -DHD_WITH_BULLET=OFF -DHD_WITH_MUJOCO=OFF
 	cmake --build build-no-engines -j$(JOBS)
-	cd build-no-engines && ctest --output-on-failure
+	cd build-no-engines && ctest -j$(JOBS) --output-on-failure
 
 test-asan: deps
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHD_WERROR=ON -DHD_SANITIZE=ON
 	cmake --build $(ASAN_BUILD) -j$(JOBS)
-	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure
+	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest -j$(JOBS) --output-on-failure
 
 bench: build
 	./$(BUILD)/benchmarks/bench_trip
+	./$(BUILD)/benchmarks/bench_convergence
 	./$(BUILD)/benchmarks/bench_backends
 	./$(BUILD)/benchmarks/bench_lumped $(LUMPED_FLAGS)
 	./$(BUILD)/benchmarks/bench_cwt

@@ -1,6 +1,8 @@
+#define _GNU_SOURCE /* dladdr */
 #include "hd_registry.h"
 
 #include <dirent.h>
+#include <limits.h>
 #include <dlfcn.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -14,18 +16,64 @@
 #ifndef HD_INSTALL_PLUGIN_DIR
 #define HD_INSTALL_PLUGIN_DIR ""
 #endif
+#ifndef HD_BUILD_TREE
+#define HD_BUILD_TREE ""
+#endif
+#ifndef HD_PLUGIN_FROM_BIN
+#define HD_PLUGIN_FROM_BIN "../lib/hoistdyn"
+#endif
+#ifndef HD_PLUGIN_FROM_LIB
+#define HD_PLUGIN_FROM_LIB "hoistdyn"
+#endif
 
 static const char prefix[] = "hd_backend_", suffix[] = ".so";
 
+/* The folder of the file this code runs from: libhoistdyn.so, or else the program; *is_lib
+ * says which. 0 on success. */
+static int own_dir(char *dir, size_t len, int *is_lib)
+{
+    Dl_info info;
+    char path[PATH_MAX];
+    *is_lib = dladdr(prefix, &info) && info.dli_fname && strstr(info.dli_fname, ".so") &&
+              realpath(info.dli_fname, path);
+    if (!*is_lib && !realpath("/proc/self/exe", path)) return -1;
+    char *slash = strrchr(path, '/');
+    if (!slash) return -1;
+    *slash = 0;
+    snprintf(dir, len, "%s", path);
+    return 0;
+}
+
+/* The plugin folder of this program or library: the build tree's for one running from the
+ * build tree, else the installed one found relative to itself (so that an installation can
+ * be moved or made with --prefix). */
+static void own_plugin_dir(char *out, size_t len)
+{
+    char self[PATH_MAX], tree[PATH_MAX], rel[PATH_MAX + 32], real[PATH_MAX];
+    int is_lib, in_tree = 0, found = !own_dir(self, sizeof self, &is_lib);
+    if (found && HD_BUILD_TREE[0] && realpath(HD_BUILD_TREE, tree)) {
+        size_t lt = strlen(tree);
+        in_tree = !strncmp(self, tree, lt) && (self[lt] == '/' || !self[lt]);
+    }
+    if (in_tree || !found) {
+        snprintf(out, len, "%s", HD_BUILD_PLUGIN_DIR);
+        return;
+    }
+    snprintf(rel, sizeof rel, "%s/%s", self, is_lib ? HD_PLUGIN_FROM_LIB : HD_PLUGIN_FROM_BIN);
+    snprintf(out, len, "%.*s", PATH_MAX - 1, realpath(rel, real) ? real : rel); /* without "bin/.." when it exists */
+}
+
 /* The search folders in order, as one malloc'ed array of strings (NULL-terminated) in one
- * block: every HOISTDYN_PLUGIN_PATH entry, then the build and install folders. NULL when
- * out of memory. */
+ * block: every HOISTDYN_PLUGIN_PATH entry, then this program's own plugin folder
+ * (own_plugin_dir) and the configured install folder. NULL when out of memory. */
 static char **search_dirs(void)
 {
     const char *env = getenv("HOISTDYN_PLUGIN_PATH");
-    size_t elen = env ? strlen(env) : 0, n = 3;
+    char own[PATH_MAX];
+    own_plugin_dir(own, sizeof own);
+    size_t elen = env ? strlen(env) : 0, olen = strlen(own) + 1, n = 3;
     for (size_t i = 0; i < elen; i++) n += env[i] == ':';
-    size_t bytes = (n + 1) * sizeof(char *) + elen + 1 + sizeof HD_BUILD_PLUGIN_DIR + sizeof HD_INSTALL_PLUGIN_DIR;
+    size_t bytes = (n + 1) * sizeof(char *) + elen + 1 + olen + sizeof HD_INSTALL_PLUGIN_DIR;
     char **dirs = malloc(bytes);
     if (!dirs) return NULL;
     char *text = (char *)(dirs + n + 1);
@@ -33,11 +81,11 @@ static char **search_dirs(void)
     memcpy(text, env ? env : "", elen + 1);
     for (char *save = NULL, *tok = strtok_r(text, ":", &save); tok; tok = strtok_r(NULL, ":", &save))
         dirs[k++] = tok;
-    char *b = text + elen + 1, *i = b + sizeof HD_BUILD_PLUGIN_DIR;
-    memcpy(b, HD_BUILD_PLUGIN_DIR, sizeof HD_BUILD_PLUGIN_DIR);
+    char *b = text + elen + 1, *i = b + olen;
+    memcpy(b, own, olen);
     memcpy(i, HD_INSTALL_PLUGIN_DIR, sizeof HD_INSTALL_PLUGIN_DIR);
     if (b[0]) dirs[k++] = b;
-    if (i[0]) dirs[k++] = i;
+    if (i[0] && strcmp(i, b)) dirs[k++] = i;
     dirs[k] = NULL;
     return dirs;
 }

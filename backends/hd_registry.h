@@ -5,8 +5,10 @@
  * searched in this order:
  *   1. each folder of the environment variable HOISTDYN_PLUGIN_PATH (colon-separated, any
  *      number of them);
- *   2. the plugin folder of the build tree the program was built in;
- *   3. the installed plugin folder (PREFIX/lib/hoistdyn).
+ *   2. for a program (or libhoistdyn) running from the build tree: that tree's plugin folder;
+ *      for an installed one: LIBDIR/hoistdyn found relative to the program or the library
+ *      itself, so that an installation moved or made with `cmake --install --prefix` works;
+ *   3. the plugin folder configured at build time (CMAKE_INSTALL_PREFIX/LIBDIR/hoistdyn).
  * A backend is named by a spec "NAME" or "NAME:key=value,key=value" (the engine's options,
  * declared by the plugin, hd_backend.h).
  *

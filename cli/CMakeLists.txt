@@ -12,6 +12,7 @@ target_include_directories(hoistdyn_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hoistdyn_cli PUBLIC hd_numfmt hoistdyn_core hoistdyn_backends hoistdyn_analysis hoistdyn_report)
 add_executable(hoistdyn main.c)
 target_link_libraries(hoistdyn hoistdyn_cli)
+install(TARGETS hoistdyn RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # Campaigns over MPI ranks (campaign_mpi.c); without it sweep uses local worker processes only.
 if(HD_WITH_MPI)
   target_link_libraries(hoistdyn_cli PUBLIC MPI::MPI_C)

@@ -18,8 +18,10 @@ add_library(hoistdyn_core STATIC
   hd_observe.c
   hd_run.c
   hd_cosim.c
+  hd_result.c
+  hd_traction.c
 )
-target_include_directories(hoistdyn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+target_include_directories(hoistdyn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/include
                            ${CMAKE_SOURCE_DIR}/backends ${KLU_INCLUDE_DIR})
 target_link_libraries(hoistdyn_core PUBLIC PkgConfig::CJSON
   ${KLU_LIBRARY} ${AMD_LIBRARY} ${COLAMD_LIBRARY} ${BTF_LIBRARY} ${SSCONFIG_LIBRARY}
@@ -28,3 +30,4 @@ target_link_libraries(hoistdyn_core PUBLIC PkgConfig::CJSON
 # The time step's dense kernels: vectorised sums need reassociation (hd_kernels.h).
 set_source_files_properties(hd_kernels.c PROPERTIES COMPILE_OPTIONS
   "-O3;-ffp-contract=fast;-fno-math-errno;-fno-trapping-math;-fassociative-math;-fno-signed-zeros")
+hd_internal_library(hoistdyn_core)
