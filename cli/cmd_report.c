@@ -9,14 +9,18 @@
 #include "commands.h"
 #include "hd_report.h"
 
+/* As in cmd_modes.c: the frozen modal analyses along the trip are small, and OpenBLAS threads
+ * only compete with each other (and with other processes) for the cores. */
+extern void openblas_set_num_threads(int n) __attribute__((weak));
+
 static void usage(FILE *f)
 {
     fprintf(f,
             "Usage: hoistdyn report DIR [options]\n"
             "Writes DIR/report.html: one self-contained HTML file (figures inline as SVG, no network)\n"
-            "for a run folder (hoistdyn run), a sweep folder (hoistdyn sweep) or a study folder\n"
-            "(hoistdyn study, or any folder holding run or sweep folders). docs/report.md lists the\n"
-            "figures of each kind.\n\n"
+            "for a run folder (hoistdyn run), a sweep folder (hoistdyn sweep), a resonance map\n"
+            "(hoistdyn modes --along --out) or a study folder (hoistdyn study, or any folder holding\n"
+            "run or sweep folders). docs/report.md lists the figures of each kind.\n\n"
             "      --linear-power     scalograms in linear normalised power (default: dB)\n"
             "      --db-range DB      dB shown below the largest power (40)\n"
             "      --no-modes         leave out the natural frequencies along the trip (a run)\n"
@@ -27,6 +31,7 @@ static void usage(FILE *f)
 
 int report_write(const char *dir, const hd_report_opts *o, int quiet)
 {
+    if (openblas_set_num_threads) openblas_set_num_threads(1);
     hd_strbuf b = {0};
     hd_error err = {0};
     if (hd_report_build(dir, o, &b, &err) != HD_OK) {

@@ -128,11 +128,16 @@ check_figure sw/report.html "largest lateral displacement" 6
 xl=$(svg_titled sw/report.html "Q_total: sum of squares" | grep -o '<text class="xlabel"[^>]*>[^<]*' | sed 's/.*>//')
 if [[ $xl == pulley.c_p* ]]; then ok "sweep report: x axis is the swept key ($xl)"; else fail "sweep report: x label '$xl'"; fi
 
+run modes --along "${SHORT[@]}" --out m
+run report m -q
+split_svgs m/report.html
+check_figure m/report.html "longitudinal natural frequencies along the trip, V_max = 2 m/s" 50
+
 # ---- 3. bad input ---------------------------------------------------------------------------
 
 mkdir empty
 run report empty
-if [ $rc -eq 2 ] && [ ! -e empty/report.html ] && grep -q 'not a run, sweep or study folder' err.txt; then
+if [ $rc -eq 2 ] && [ ! -e empty/report.html ] && grep -q 'not a run, sweep, modes or study folder' err.txt; then
     ok "report of an empty folder: exit 2, nothing written"
 else
     fail "report of an empty folder: exit $rc, stderr '$(first_err)'"
@@ -153,6 +158,13 @@ else
 fi
 run study paper --out bad3 --damping-values=-1,0
 if [ $rc -eq 2 ] && [ ! -e bad3 ] && grep -q 'pulley.c_p' err.txt; then ok "study --damping-values -1,0: exit 2"; else fail "study --damping-values -1,0: exit $rc, '$(first_err)'"; fi
+run study paper --out fails "${SHORT[@]}" --set numerics.newton_max_iter=1 --points 5 --speeds 1.5,2 --damping-values 0,2e5 -q
+if [ $rc -eq 1 ] && [ ! -e fails/study.json ] && [ ! -e fails/claims.json ] && grep -q 'step failed (status 1)' err.txt &&
+   grep -q 'failed\|diverge\|Newton' err.txt; then
+    ok "study with a failing run: exit 1, the step named, no study.json or claims"
+else
+    fail "study with a failing run: exit $rc, stderr '$(first_err)'"
+fi
 run study other
 if [ $rc -eq 2 ] && grep -q "expected the study's name: paper" err.txt; then ok "study other: exit 2"; else fail "study other: exit $rc"; fi
 
@@ -183,6 +195,16 @@ fi
 check_figure st/report.html "ascending conveyance C1: dynamic longitudinal displacement" 500
 check_figure st/report.html "longitudinal natural frequencies along the trip, V_max = 2 m/s" 50
 check_figure st/report.html "Q_total: sum of squares" 3
+
+rm st/claims.json st/claims.csv
+run study paper --out st --claims-only -q
+if [ $rc -eq 0 ] && [ "$(grep -o '"verdict"' st/claims.json 2>/dev/null | wc -l)" -eq 10 ]; then
+    ok "study --claims-only: the claims judged again from the folder"
+else
+    fail "study --claims-only: exit $rc, stderr '$(first_err)'"
+fi
+run study paper --out empty --claims-only
+if [ $rc -eq 2 ] && grep -q 'holds no study' err.txt; then ok "study --claims-only on a folder without a study: exit 2"; else fail "study --claims-only on empty: exit $rc"; fi
 
 # ---- 5. the study's report in headless Chromium --------------------------------------------
 
