@@ -90,8 +90,8 @@ void hd_observe_sample(const hd_hoist *h, const hd_integrator *it, const hd_body
     m->kinematics(m->kin_ctx, t, &fr);
     v[CH_EXC_U] = fr.g[h->con[HD_C_DRUM_U1]];
     v[CH_EXC_Y] = fr.g[h->con[HD_C_DRUM_Y1]];
-    static const int bodies[8] = {HD_B_UC1, HD_B_YC1, HD_B_UC2, HD_B_YC2, HD_B_UP, HD_B_TH};
-    static const int first[8] = {CH_C1_U, CH_C1_Y, CH_C2_U, CH_C2_Y, CH_P_U, CH_P_TH};
+    static const int bodies[6] = {HD_B_UC1, HD_B_YC1, HD_B_UC2, HD_B_YC2, HD_B_UP, HD_B_TH};
+    static const int first[6] = {CH_C1_U, CH_C1_Y, CH_C2_U, CH_C2_Y, CH_P_U, CH_P_TH};
     for (int k = 0; k < (h->tensioned ? 6 : 4); k++) {
         int b = bodies[k], c = first[k];
         double p = bv->pos[b];

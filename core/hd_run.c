@@ -51,28 +51,118 @@ static hd_status alloc_result(const hd_hoist *h, int want_fields, int intervals,
     return HD_OK;
 }
 
-/* What the loop drives: the monolithic integrator, or a co-simulation. */
+/* What the run loop drives, as one const table per kind in the manner of GSL's step types:
+ * the native DAE (bodies inside the integrator) or a co-simulated backend. The loop knows
+ * nothing else about them. */
 typedef struct {
     const hd_hoist *h;
-    hd_integrator *it;   /* the rope (and, natively, body) integrator */
-    hd_cosim *cs;        /* NULL natively */
-} stepper;
+    const hd_scenario *sc;          /* co-simulation: the scenario and the engine */
+    const hd_backend_api *api;
+    const hd_cosim_params *cp;
+} step_config;
 
-static hd_status step_once(stepper *sp, double h, hd_error *err)
+typedef struct {
+    const char *name;
+    hd_status (*init)(const step_config *cfg, void **state, hd_error *err);
+    hd_status (*advance)(void *state, double h, hd_error *err);
+    void (*bodies)(const void *state, hd_body_values *bv);
+    const hd_hoist *(*hoist)(const void *state);
+    hd_integrator *(*ropes)(void *state);  /* time, multipliers and rope coordinates */
+    void (*finish)(const void *state, hd_run_result *res);  /* counters of the kind */
+    void (*free)(void *state);
+} step_type;
+
+/* native: the monolithic integrator */
+typedef struct {
+    const hd_hoist *h;
+    hd_integrator it;
+} native_state;
+
+static hd_status native_init(const step_config *cfg, void **state, hd_error *err)
 {
-    return sp->cs ? hd_cosim_advance(sp->cs, h, err) : hd_integrator_advance(sp->it, h, err);
+    native_state *ns = calloc(1, sizeof *ns);
+    if (!ns) return hd_error_set(err, HD_ESYSTEM, "out of memory");
+    ns->h = cfg->h;
+    hd_integrator_params p;
+    hd_run_integrator_params(cfg->h, &p);
+    hd_status st = hd_integrator_init(&ns->it, &cfg->h->model, &p, err);
+    if (st == HD_OK) st = hd_integrator_start(&ns->it, 0.0, NULL, NULL, err);
+    if (st != HD_OK) {
+        hd_integrator_free(&ns->it);
+        free(ns);
+        return st;
+    }
+    *state = ns;
+    return HD_OK;
 }
 
-static void bodies_of(const stepper *sp, hd_body_values *bv)
+static hd_status native_advance(void *s, double h, hd_error *err)
 {
-    if (sp->cs) *bv = sp->cs->bv;
-    else hd_observe_bodies_native(sp->h, sp->it, bv);
+    return hd_integrator_advance(&((native_state *)s)->it, h, err);
 }
 
-static hd_status run_loop(stepper *sp, int want_fields, double t_stop, hd_progress_fn progress, void *ctx,
-                          hd_run_result *res, hd_error *err)
+static void native_bodies(const void *s, hd_body_values *bv)
 {
-    const hd_hoist *h = sp->h;
+    const native_state *ns = s;
+    hd_observe_bodies_native(ns->h, &ns->it, bv);
+}
+
+static const hd_hoist *native_hoist(const void *s) { return ((const native_state *)s)->h; }
+static hd_integrator *native_ropes(void *s) { return &((native_state *)s)->it; }
+static void native_finish(const void *s, hd_run_result *res)
+{
+    (void)s;
+    snprintf(res->backend, sizeof res->backend, "native");
+}
+
+static void native_free(void *s)
+{
+    hd_integrator_free(&((native_state *)s)->it);
+    free(s);
+}
+
+static const step_type native_step = {"native", native_init, native_advance, native_bodies,
+                                      native_hoist, native_ropes, native_finish, native_free};
+
+/* co-simulation: ropes here, bodies in an engine (hd_cosim.h) */
+static hd_status cosim_init(const step_config *cfg, void **state, hd_error *err)
+{
+    hd_cosim *cs = malloc(sizeof *cs);
+    if (!cs) return hd_error_set(err, HD_ESYSTEM, "out of memory");
+    hd_status st = hd_cosim_init(cs, cfg->sc, cfg->api, cfg->cp, err);
+    if (st != HD_OK) {
+        free(cs);
+        return st;
+    }
+    *state = cs;
+    return HD_OK;
+}
+
+static hd_status cosim_advance(void *s, double h, hd_error *err) { return hd_cosim_advance(s, h, err); }
+static void cosim_bodies(const void *s, hd_body_values *bv) { *bv = ((const hd_cosim *)s)->bv; }
+static const hd_hoist *cosim_hoist(const void *s) { return &((const hd_cosim *)s)->hoist; }
+static hd_integrator *cosim_ropes(void *s) { return &((hd_cosim *)s)->it; }
+static void cosim_finish(const void *s, hd_run_result *res)
+{
+    const hd_cosim *cs = s;
+    res->cosim = cs->stats;
+    snprintf(res->backend, sizeof res->backend, "%s", cs->api->name);
+}
+
+static void cosim_free(void *s)
+{
+    hd_cosim_free(s);
+    free(s);
+}
+
+static const step_type cosim_step = {"co-simulation", cosim_init, cosim_advance, cosim_bodies,
+                                     cosim_hoist, cosim_ropes, cosim_finish, cosim_free};
+
+static hd_status run_loop(const step_type *T, void *state, int want_fields, double t_stop,
+                          hd_progress_fn progress, void *ctx, hd_run_result *res, hd_error *err)
+{
+    const hd_hoist *h = T->hoist(state);
+    hd_integrator *it = T->ropes(state);
     const hd_scenario *sc = &h->sc;
     double dt_out = 1.0 / sc->output_rate, t_end = t_stop > 0 ? t_stop : hd_hoist_end_time(h);
     int substeps = (int)ceil(dt_out / sc->h - 1e-9);
@@ -83,45 +173,48 @@ static hd_status run_loop(stepper *sp, int want_fields, double t_stop, hd_progre
     double *work = malloc(2 * HD_BASIS_MAX * sizeof(double));
     if (st == HD_OK && !work) st = hd_error_set(err, HD_ESYSTEM, "out of memory");
     for (int k = 0; st == HD_OK && k <= intervals; k++) {
-        for (int j = 0; k > 0 && j < substeps && st == HD_OK; j++) st = step_once(sp, res->h, err);
+        for (int j = 0; k > 0 && j < substeps && st == HD_OK; j++) st = T->advance(state, res->h, err);
         if (st != HD_OK) break;
-        sp->it->t = k * dt_out; /* no drift of the output grid from summed steps */
+        it->t = k * dt_out; /* no drift of the output grid from summed steps */
         hd_body_values bv;
-        bodies_of(sp, &bv);
-        hd_observe_sample(h, sp->it, &bv, &res->ch, res->series + (size_t)k * res->ch.n);
+        T->bodies(state, &bv);
+        hd_observe_sample(h, it, &bv, &res->ch, res->series + (size_t)k * res->ch.n);
         if (want_fields && k % res->field_every == 0) {
             int f = k / res->field_every;
-            res->field_t[f] = sp->it->t;
-            hd_observe_fields(h, sp->it, sc->output_points, res->fields + (size_t)f * res->n_fields, work);
+            res->field_t[f] = it->t;
+            hd_observe_fields(h, it, sc->output_points, res->fields + (size_t)f * res->n_fields, work);
         }
-        if (progress) progress(ctx, sp->it->t, res->t_end);
+        if (progress) progress(ctx, it->t, res->t_end);
     }
-    res->stats = sp->it->stats;
-    res->factorizations = sp->it->ls.n_factor;
-    res->refactorizations = sp->it->ls.n_refactor;
-    if (sp->cs) res->cosim = sp->cs->stats;
+    res->stats = it->stats;
+    res->factorizations = it->ls.n_factor;
+    res->refactorizations = it->ls.n_refactor;
+    T->finish(state, res);
     free(work);
     if (st != HD_OK) hd_run_result_free(res);
+    return st;
+}
+
+/* One run of any step type; the wall time excludes the set-up (model, static state, engine). */
+static hd_status run_with(const step_type *T, const step_config *cfg, int want_fields, double t_end,
+                          hd_progress_fn progress, void *ctx, hd_run_result *res, hd_error *err)
+{
+    memset(res, 0, sizeof *res);
+    void *state = NULL;
+    hd_status st = T->init(cfg, &state, err);
+    if (st != HD_OK) return st;
+    double t0 = hd_wall_time();
+    st = run_loop(T, state, want_fields, t_end, progress, ctx, res, err);
+    if (st == HD_OK) res->wall_s = hd_wall_time() - t0;
+    T->free(state);
     return st;
 }
 
 hd_status hd_run_trip_until(const hd_hoist *h, int want_fields, double t_end, hd_progress_fn progress,
                             void *ctx, hd_run_result *res, hd_error *err)
 {
-    memset(res, 0, sizeof *res);
-    snprintf(res->backend, sizeof res->backend, "native");
-    hd_integrator it;
-    hd_integrator_params p;
-    hd_run_integrator_params(h, &p);
-    hd_status st = hd_integrator_init(&it, &h->model, &p, err);
-    if (st != HD_OK) return st;
-    double t0 = hd_wall_time();
-    st = hd_integrator_start(&it, 0.0, NULL, NULL, err);
-    stepper sp = {h, &it, NULL};
-    if (st == HD_OK) st = run_loop(&sp, want_fields, t_end, progress, ctx, res, err);
-    if (st == HD_OK) res->wall_s = hd_wall_time() - t0;
-    hd_integrator_free(&it);
-    return st;
+    step_config cfg = {.h = h};
+    return run_with(&native_step, &cfg, want_fields, t_end, progress, ctx, res, err);
 }
 
 hd_status hd_run_trip(const hd_hoist *h, int want_fields, hd_progress_fn progress, void *ctx,
@@ -134,22 +227,6 @@ hd_status hd_run_trip_cosim(const hd_scenario *sc, const hd_backend_api *api, co
                             int want_fields, double t_end, hd_progress_fn progress, void *ctx,
                             hd_run_result *res, hd_error *err)
 {
-    memset(res, 0, sizeof *res);
-    hd_cosim *cs = malloc(sizeof *cs);
-    if (!cs) return hd_error_set(err, HD_ESYSTEM, "out of memory");
-    double t0 = hd_wall_time();
-    hd_status st = hd_cosim_init(cs, sc, api, cp, err);
-    if (st != HD_OK) {
-        free(cs);
-        return st;
-    }
-    stepper sp = {&cs->hoist, &cs->it, cs};
-    st = run_loop(&sp, want_fields, t_end, progress, ctx, res, err);
-    if (st == HD_OK) {
-        res->wall_s = hd_wall_time() - t0;
-        snprintf(res->backend, sizeof res->backend, "%s", api->name);
-    }
-    hd_cosim_free(cs);
-    free(cs);
-    return st;
+    step_config cfg = {.sc = sc, .api = api, .cp = cp};
+    return run_with(&cosim_step, &cfg, want_fields, t_end, progress, ctx, res, err);
 }
