@@ -102,6 +102,19 @@ static hd_status solve_fresh(hd_integrator *it, hd_error *err)
     return st != HD_OK ? st : hd_linsolve_solve(&it->ls, it->rhs, err);
 }
 
+static void describe_state(const hd_integrator *it, char *buf, size_t len);
+
+/* A failure of the start's solves, with the time and the state like a failed step. */
+static hd_status start_failed(hd_integrator *it, const char *what, hd_error *err)
+{
+    char reason[sizeof err->msg / 2], state[sizeof err->msg / 2];
+    size_t n = strnlen(err->msg, sizeof reason - 1);
+    memcpy(reason, err->msg, n);
+    reason[n] = 0;
+    describe_state(it, state, sizeof state);
+    return hd_error_set(err, HD_ENUMERIC, "computing %s at t = %.6f s failed: %s; %s", what, it->t, reason, state);
+}
+
 hd_status hd_integrator_start(hd_integrator *it, double t0, const double *q0, const double *qd0,
                               hd_error *err)
 {
@@ -124,7 +137,7 @@ hd_status hd_integrator_start(hd_integrator *it, double t0, const double *q0, co
         hd_newton_matrix(m, &frozen, &it->sm, 0, 0, 1, 1, it->Ax);
         memset(it->rhs, 0, (size_t)m->n * sizeof(double));
         for (int c = 0; c < nc; c++) it->rhs[nq + c] = frozen.g[c];
-        if ((st = solve_fresh(it, err)) != HD_OK) return st;
+        if ((st = solve_fresh(it, err)) != HD_OK) return start_failed(it, "the static state", err);
         memcpy(it->q, it->rhs, (size_t)nq * sizeof(double));
     }
     /* consistent accelerations: M qdd + G^T y = Q - C qd - K q - f, G qdd = g''(t0) */
@@ -136,7 +149,7 @@ hd_status hd_integrator_start(hd_integrator *it, double t0, const double *q0, co
     for (int i = 0; i < nq; i++) it->rhs[i] = -it->r[i];
     for (int c = 0; c < nc; c++) it->rhs[nq + c] = it->frame.g_dd[c];
     hd_newton_matrix(m, &it->frame, &it->sm, 1, 0, 0, 1, it->Ax);
-    if ((st = solve_fresh(it, err)) != HD_OK) return st;
+    if ((st = solve_fresh(it, err)) != HD_OK) return start_failed(it, "the initial accelerations", err);
     memcpy(it->qdd, it->rhs, (size_t)nq * sizeof(double));
     for (int c = 0; c < nc; c++) it->lambda[c] = -it->rhs[nq + c];
     memcpy(it->acc, it->qdd, (size_t)nq * sizeof(double));
