@@ -71,5 +71,7 @@ int main(void)
     CHECK(eu < 1e-5, "C1_U_dyn: L2 %.2e (< 1e-5)", eu);
     double o2 = rel_l2(old.c2y, fine.c2y, n);
     CHECK(o2 > 20 * e2 && o2 > 5e-3, "the old default N_y = 8 is not converged there: C2_Y L2 %.2f %%", 100 * o2);
+    trace *all[3] = {&def, &fine, &old};
+    for (int k = 0; k < 3; k++) free(all[k]->c1y), free(all[k]->c2y), free(all[k]->c1u);
     return tu_finish();
 }
