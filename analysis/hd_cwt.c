@@ -64,8 +64,8 @@ hd_status hd_cwt_compute(const double *x, int n, int stride, double dt, const hd
 
     /* zeros after the signal keep the wrap-around of the circular convolution away: four
      * e-folding times of the largest scale (power e^-16 of its peak), at most n */
-    long gap = (long)ceil(4 * sqrt(2.0) * w->scale[0] / dt);
-    if (gap > n) gap = n;
+    double gap_samples = ceil(4 * sqrt(2.0) * w->scale[0] / dt);  /* huge for a tiny dt */
+    long gap = gap_samples < (double)n ? (long)gap_samples : n;
     w->npad = hd_fft_fast_size(n + (int)gap);
     int N = w->npad;
     fftw_complex *X = fftw_malloc((size_t)N * sizeof *X), *Y = fftw_malloc((size_t)N * sizeof *Y);
