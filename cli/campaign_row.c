@@ -1,6 +1,7 @@
 /* One run of a campaign, analysed as `hoistdyn analyze` would analyse the written run (same
  * view, same defaults; cf. tests/test_analysis_trip.c), without writing a file. */
 #include "campaign_row.h"
+#include "hd_traction.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -42,23 +43,13 @@ static double channel_max_abs(const hd_run_result *r, const char *name)
     return m;
 }
 
-double drum_tension_ratio(double t_left, double t_right)
-{
-    double lo = fmin(t_left, t_right), hi = fmax(t_left, t_right);
-    return lo > 0 ? hi / lo : INFINITY;
-}
-
+/* The drum columns through the run's own traction check (hd_traction.h: a slack rope is an
+ * infinite ratio, the worst case). */
 static void drum_tensions(const hd_run_result *r, campaign_row *row)
 {
-    int a = hd_observe_find(&r->ch, "T_drum_left"), b = hd_observe_find(&r->ch, "T_drum_right");
-    double lo = INFINITY, hi = -INFINITY, ratio = 0;
-    if (a < 0 || b < 0) lo = hi = ratio = NAN;
-    for (int k = 0; a >= 0 && b >= 0 && k < r->n_samples; k++) {
-        double x = r->series[(size_t)k * r->ch.n + a], y = r->series[(size_t)k * r->ch.n + b];
-        lo = fmin(lo, fmin(x, y));
-        hi = fmax(hi, fmax(x, y));
-        ratio = fmax(ratio, drum_tension_ratio(x, y));
-    }
+    hd_traction tr;
+    double lo = NAN, hi = NAN, ratio = NAN;
+    if (hd_traction_check(r, 0, &tr) == 0) lo = tr.min_tension, hi = tr.max_tension, ratio = tr.ratio;
     row->col[COL_TMIN] = lo, row->col[COL_TMAX] = hi, row->col[COL_RATIO] = ratio;
 }
 

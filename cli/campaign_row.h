@@ -36,8 +36,4 @@ typedef void (*campaign_poll_fn)(void *ctx);
 /* Runs scenario sc as run number `run`; always fills row (a failure is a row too). */
 void campaign_run_one(const hd_scenario *sc, long run, campaign_poll_fn poll, void *poll_ctx, campaign_row *row);
 
-/* T_tight / T_slack of one sample of the two drum tensions. A rope that is slack at the drum
- * (tension <= 0) can transmit nothing: the ratio is +inf, the worst case, never "no slip". */
-double drum_tension_ratio(double t_left, double t_right);
-
 #endif
