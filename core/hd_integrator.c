@@ -35,7 +35,7 @@ hd_status hd_integrator_init(hd_integrator *it, const hd_model *m, const hd_inte
     it->gamma = 0.5 + it->alpha_f - it->alpha_m;
     it->beta = 0.25 * (it->gamma + 0.5) * (it->gamma + 0.5);
     size_t nq = (size_t)m->n_q, nc = (size_t)m->n_con, n = (size_t)m->n;
-    double *mem = calloc(8 * nq + 2 * nc + n + nc + (size_t)m->nnz + nq, sizeof(double));
+    double *mem = calloc(8 * nq + 2 * nc + n + nc + (size_t)m->nnz + 2 * nq, sizeof(double));
     if (!mem) return hd_error_set(err, HD_ESYSTEM, "out of memory");
     it->mem = it->q = mem;
     it->qd = it->q + nq;
@@ -51,6 +51,15 @@ hd_status hd_integrator_init(hd_integrator *it, const hd_model *m, const hd_inte
     it->phi = it->rhs + n;
     it->Ax = it->phi + nc;
     it->r = it->Ax + m->nnz;
+    it->slope_max = it->r + nq;
+    for (int k = 0; k < m->n_sec; k++) {
+        const hd_section *sc = &m->sec[k];
+        double *su = it->slope_max + sc->off, *sy = su + sc->nu;
+        for (int g = 0; g < sc->nq; g++) {
+            for (int j = 0; j < sc->nu; j++) su[j] = fmax(su[j], fabs(sc->dU[(size_t)g * sc->nu + j]));
+            for (int j = 0; j < sc->ny; j++) sy[j] = fmax(sy[j], fabs(sc->dY[(size_t)g * sc->ny + j]));
+        }
+    }
     if (hd_step_matrices_alloc(&it->sm, m) != HD_OK) {
         hd_integrator_free(it);
         return hd_error_set(err, HD_ESYSTEM, "out of memory");
@@ -188,32 +197,96 @@ static unsigned drifted_sections(const hd_integrator *it)
     return mask;
 }
 
-/* The sections whose lateral family is mass-dominated at the frame: the block's stiffness
- * and transport parts, against its mass part, below `share`. Their highest mode has
- * omega = n pi / tau (tau the lateral travel time, every function of the travel-time basis
- * spans the same travel time per wavelength; the uniform sines are limited by the slowest
- * place, where their resolution is lowest and the estimate is larger), the stiffness share
- * beta (omega h)^2; the transport's, gamma h v omega / c_min ~ gamma h 2 v n pi / l. Their
- * first correction is then exact but for that share, and the modified Newton iteration can
- * accept them after it (hd_integrator.c, try_step_structured). */
-static unsigned mass_dominated_lateral(const hd_integrator *it, double h, double share, double *scale)
+/* B's coefficient in the iteration matrix (hd_blocksolve_factor's, without the factor s). */
+static double transport_coefficient(const hd_family_coef *c, double gp)
+{
+    return gp * c->cB_vel + c->cB_pos;
+}
+
+/* Keeps the lateral blocks' coefficients at their factorisation (one_correction_lateral). */
+static void remember_lateral_blocks(hd_integrator *it, unsigned sections, double gp)
+{
+    for (int s = 0; s < it->m->n_sec; s++) {
+        if (!(sections >> s & 1u)) continue;
+        hd_family_coef c;
+        hd_family_coefficients(&it->m->sec[s], &it->frame.sec[s], HD_FIELD_Y, &c);
+        it->block_yb[s] = transport_coefficient(&c, gp);
+        it->block_ykD[s] = c.kD, it->block_ykD1[s] = c.kD1, it->block_ykC[s] = c.kC;
+    }
+}
+
+/* sum_j |x_j| max_g |phi_j'(xi_g)|: a bound on the slope's size at the Gauss points */
+static double slope_bound(const double *x, const double *slope_max, int n)
+{
+    double b = 0;
+    for (int j = 0; j < n; j++) b += fabs(x[j]) * slope_max[j];
+    return b;
+}
+
+/* Whether an end of section s's lateral family moves by prescription (the drum's lateral
+ * excitation) at the frame. */
+static int lateral_end_driven(const hd_model *m, const hd_frame *fr, int s)
+{
+    for (int c = 0; c < m->n_con; c++)
+        if (m->con[c].sec == s && m->con[c].field == HD_FIELD_Y && (fr->g[c] != 0.0 || fr->g_dd[c] != 0.0))
+            return 1;
+    return 0;
+}
+
+/* The sections whose lateral family takes one Newton correction: those whose first
+ * correction is exact but for a share below `share`. The lateral equations are linear but
+ * for the coupling forces, so that correction's error relative to itself is the part of the
+ * true iteration matrix the factored block misses, measured against the block:
+ *   - the stiffness's stale part, (|dk_D| + |dk_D1| + |dk_C|) / k_min with
+ *     k_min = min(T0, T0 + T1) / l, plus the coupling tangent the block leaves out,
+ *     (EA / l^2 max|U'| + 3 EA / (2 l^3) max|Y'|^2) / k_min (bounded from the slopes' sizes),
+ *     plus |1 - l_f / l| for the mass part's rescaling to the present length; all times the
+ *     stiffness's share of the block, min(1, beta (omega h)^2), with omega = n pi / tau the
+ *     highest mode (tau the lateral travel time; every function of the travel-time basis
+ *     spans the same travel time per wavelength, the uniform sines are limited by the
+ *     slowest place, where their estimate is larger);
+ *   - the transport's stale part, |db| beta h^2 n pi s / (rho l), b = gp 2 rho v + c_B,pos
+ *     its coefficient (the transport's share of the block is gamma h 2 |v| n pi s / l, s the
+ *     map's stretch).
+ * The mass part (rho l, c l) is brought to the present length exactly by scaling the
+ * correction by l_f / l. A family whose end is driven (the lifting ropes, by the drum's
+ * lateral excitation) keeps the earlier, stricter criterion: the stiffness share plus the
+ * whole transport share below `share`. With the estimate above, the lifting ropes' one
+ * correction moved C1_Y from a tightly converged run by 3.0e-3 instead of 3.2e-4 (L2);
+ * counting the transport by its stale part alone, by 9.1e-4; which term of their error the
+ * estimate misses was not found. For the undriven compensating ropes the estimate changes
+ * C2_Y's distance by less than 5 % (docs/model.md, "Structured solve"). */
+static unsigned one_correction_lateral(const hd_integrator *it, double h, double share, double *scale)
 {
     const hd_model *m = it->m;
+    double gp = it->gamma / (h * it->beta);
     unsigned mask = 0;
     for (int s = 0; s < m->n_sec; s++) {
         const hd_section *sc = &m->sec[s];
         const hd_section_frame *f = &it->frame.sec[s];
         scale[s] = 1.0;
-        double Ta = f->T0, Tb = f->T0 + f->T1;
-        if (!(Ta > 0 && Tb > 0) || !(f->l > 0)) continue;
-        double tau = 2 * f->l * sqrt(sc->rho) / (sqrt(Ta) + sqrt(Tb));
-        double n = sc->by.n_trig + 2;
-        double w = sc->by.map_r != 1.0 ? n * M_PI / tau : n * M_PI * sqrt(fmax(Ta, Tb) / sc->rho) / f->l;
-        double stiff = it->beta * (w * h) * (w * h);
-        double transport = it->gamma * h * 2 * fabs(f->v) * n * M_PI * hd_basis_stretch(&sc->by) / f->l;
-        if (stiff + transport < share) {
+        double Ta = f->T0, Tb = f->T0 + f->T1, l = f->l;
+        if (!(Ta > 0 && Tb > 0) || !(l > 0)) continue;
+        hd_family_coef c;
+        hd_family_coefficients(sc, f, HD_FIELD_Y, &c);
+        double tau = 2 * l * sqrt(sc->rho) / (sqrt(Ta) + sqrt(Tb));
+        double n = sc->by.n_trig + 2, stretch = hd_basis_stretch(&sc->by);
+        double w = sc->by.map_r != 1.0 ? n * M_PI / tau : n * M_PI * sqrt(fmax(Ta, Tb) / sc->rho) / l;
+        double stiff = fmin(1.0, it->beta * (w * h) * (w * h));
+        double k_min = fmin(Ta, Tb) / l, lf = it->block_l[s];
+        double du = slope_bound(it->q1 + sc->off, it->slope_max + sc->off, sc->nu);
+        double dy = slope_bound(it->q1 + sc->off + sc->nu, it->slope_max + sc->off + sc->nu, sc->ny);
+        double tangent = (sc->EA / (l * l) * du + 1.5 * sc->EA / (l * l * l) * dy * dy) / k_min;
+        double stale_k = (fabs(c.kD - it->block_ykD[s]) + fabs(c.kD1 - it->block_ykD1[s]) +
+                          fabs(c.kC - it->block_ykC[s])) / k_min;
+        double stale_b = fabs(transport_coefficient(&c, gp) - it->block_yb[s]);
+        double err = stiff * (stale_k + tangent + fabs(1 - lf / l)) +
+                     stale_b * it->beta * h * h * n * M_PI * stretch / (sc->rho * l);
+        if (lateral_end_driven(m, &it->frame, s))
+            err = stiff + it->gamma * h * 2 * fabs(f->v) * n * M_PI * stretch / l;
+        if (err < share) {
             mask |= 1u << s;
-            scale[s] = it->block_l[s] / f->l;  /* the mass part follows l since the factorisation */
+            scale[s] = lf / l;  /* the mass part follows l since the factorisation */
         }
     }
     return mask;
@@ -243,7 +316,7 @@ static double apply_update(hd_integrator *it, double gp, double bp, double s)
 /* One step by structured modified Newton (hd_blocksolve.h): the iteration matrix without the
  * coupling tangent, factored block by block and kept while a section's length drifts less
  * than drift_tol. The lateral families that are mass-dominated at the step
- * (mass_dominated_lateral) take one correction, with their blocks' mass part brought to the
+ * (one_correction_lateral) take one correction, with their blocks' mass part brought to the
  * present length; the second correction is then computed for the rest only, which saves a
  * fifth of the default trip's CPU time and moves C1_Y from a tightly converged run by 3.3e-4
  * instead of 1.9e-4 (L2), a thirtieth of the step's own error (docs/model.md).
@@ -273,6 +346,7 @@ static step_result try_step_structured(hd_integrator *it, double h, double *res_
         it->block_h = h;
         for (int k = 0; k < m->n_sec; k++)
             if (redo >> k & 1u) it->block_l[k] = it->frame.sec[k].l;
+        remember_lateral_blocks(it, redo, gp);
         it->stats.block_factorizations++;
     }
     double dprev = 0, dfirst = 0, tol = it->p.newton_tol;
@@ -281,7 +355,7 @@ static step_result try_step_structured(hd_integrator *it, double h, double *res_
     /* the share left after one correction is that family's iteration error relative to its
      * correction: within the Newton tolerance, or the family iterates like the others */
     double share = fmin(it->p.lateral_share, tol);
-    unsigned once = share > 0 ? mass_dominated_lateral(it, h, share, lscale) : 0u;
+    unsigned once = share > 0 ? one_correction_lateral(it, h, share, lscale) : 0u;
     for (int k = 0; k < it->p.max_iter && !converged; k++) {
         unsigned skip = k == 1 ? once : 0u;
         hd_residual_rows(m, &it->frame, it->q1, it->qd1, it->qdd1, it->lambda1, skip, it->r, it->scratch);

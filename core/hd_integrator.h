@@ -72,6 +72,11 @@ typedef struct {
     double *scratch;
     int block_valid;                /* block factors usable */
     double block_h, block_l[HD_MAX_SECTIONS];  /* step and lengths they were made for */
+    /* per section, the lateral block's transport (B) and stiffness (D, D1, Cc) coefficients
+     * at its factorisation: how stale the block is (hd_integrator.c, one_correction_lateral) */
+    double block_yb[HD_MAX_SECTIONS], block_ykD[HD_MAX_SECTIONS], block_ykD1[HD_MAX_SECTIONS],
+        block_ykC[HD_MAX_SECTIONS];
+    double *slope_max;              /* per coordinate, max |phi_j'| over the Gauss points */
     double crate;                   /* measured contraction rate, < 0 unknown */
     int since_check;                /* steps since the rate was last measured */
     hd_integrator_snapshot retry_save;  /* the state before a halved step */
