@@ -281,6 +281,8 @@ static cJSON *run_record(const hd_hoist *h, const hd_run_result *r, int fields, 
     cJSON_AddNumberToObject(s, "residual_evaluations", (double)r->stats.residuals);
     cJSON_AddNumberToObject(s, "block_factorizations", (double)r->stats.block_factorizations);
     cJSON_AddNumberToObject(s, "full_newton_fallbacks", (double)r->stats.fallbacks);
+    cJSON_AddNumberToObject(s, "lateral_single_correction_share",
+                            r->stats.lateral_families ? (double)r->stats.single_corrections / (double)r->stats.lateral_families : 0.0);
     cJSON_AddNumberToObject(s, "max_estimated_iteration_error_m", r->stats.max_update_error);
     cJSON_AddNumberToObject(s, "steps", (double)r->stats.steps);
     cJSON_AddNumberToObject(s, "newton_iterations", (double)r->stats.newton_iterations);

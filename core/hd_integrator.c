@@ -356,6 +356,8 @@ static step_result try_step_structured(hd_integrator *it, double h, double *res_
      * correction: within the Newton tolerance, or the family iterates like the others */
     double share = fmin(it->p.lateral_share, tol);
     unsigned once = share > 0 ? one_correction_lateral(it, h, share, lscale) : 0u;
+    it->stats.lateral_families += m->n_sec;
+    for (int k = 0; k < m->n_sec; k++) it->stats.single_corrections += once >> k & 1u;
     for (int k = 0; k < it->p.max_iter && !converged; k++) {
         unsigned skip = k == 1 ? once : 0u;
         hd_residual_rows(m, &it->frame, it->q1, it->qd1, it->qdd1, it->lambda1, skip, it->r, it->scratch);

@@ -41,6 +41,8 @@ typedef struct {
     long residuals;                   /* residual evaluations */
     long block_factorizations;        /* of the structured solver */
     long fallbacks;                   /* steps the structured solver handed to full Newton */
+    long single_corrections;          /* lateral families accepted after one correction */
+    long lateral_families;            /* lateral families over the structured steps */
     double max_constraint_residual;   /* max |G q - g| over all accepted steps [m] */
     double max_residual;              /* max unscaled residual where one was evaluated at
                                        * acceptance (full Newton) [N] */

@@ -1,0 +1,71 @@
+/* The lateral families' single Newton correction (hd_integrator.c, one_correction_lateral)
+ * adds little to the iteration error. The whole default trip (acceleration, constant speed
+ * and deceleration: every kind of stale block) at the default newton_tol = 0.01, against
+ * the same trip converged to newton_tol = 1e-6, where every family iterates. The bounds are
+ * the measured distances with a margin; counting the lifting ropes by the compensating
+ * ropes' criterion (their transport by its stale part) moves C1_Y ten times as far and
+ * fails the C1_Y check, and a criterion that never lets a family through fails the share
+ * check (docs/model.md, "Structured solve"). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "hd_run.h"
+#include "test_util.h"
+
+#define N_CH 4
+
+static const char *names[N_CH] = {"C1_Y", "C2_Y", "C1_U_dyn", "P_U_dyn"};
+
+static int run(const char *set, double **ch, int *n, double *single)
+{
+    hd_scenario sc;
+    hd_scenario_default(&sc);
+    hd_error err;
+    if (set && hd_scenario_set(&sc, set, &err) != HD_OK) return printf("FAIL: %s\n", err.msg), 1;
+    static hd_hoist h;
+    hd_run_result r;
+    if (hd_hoist_build(&h, &sc, 1, &err) != HD_OK || hd_run_trip(&h, 0, NULL, NULL, &r, &err) != HD_OK)
+        return printf("FAIL: %s\n", err.msg), 1;
+    *n = r.n_samples;
+    for (int c = 0; c < N_CH; c++) {
+        ch[c] = malloc((size_t)*n * sizeof(double));
+        int col = hd_observe_find(&r.ch, names[c]);
+        for (int i = 0; i < *n; i++) ch[c][i] = r.series[(size_t)i * r.ch.n + col];
+    }
+    *single = (double)r.stats.single_corrections / (double)r.stats.lateral_families;
+    hd_run_result_free(&r);
+    hd_hoist_free(&h);
+    return 0;
+}
+
+static double rel_l2(const double *a, const double *b, int n)
+{
+    double e = 0, s = 0;
+    for (int i = 0; i < n; i++) e += (a[i] - b[i]) * (a[i] - b[i]), s += b[i] * b[i];
+    return sqrt(e / s);
+}
+
+int main(void)
+{
+    double *def[N_CH], *tight[N_CH], share_def, share_tight;
+    int n, n2;
+    if (run(NULL, def, &n, &share_def) || run("numerics.newton_tol=1e-6", tight, &n2, &share_tight)) return 1;
+    if (n2 < n) n = n2;
+    double e[N_CH];
+    for (int c = 0; c < N_CH; c++) e[c] = rel_l2(def[c], tight[c], n);
+    printf("distance from newton_tol = 1e-6 over the trip: C1_Y %.2e, C2_Y %.2e, C1_U_dyn %.2e, P_U_dyn %.2e; "
+           "single corrections %.1f %% of the lateral families (tight: %.1f %%)\n",
+           e[0], e[1], e[2], e[3], 100 * share_def, 100 * share_tight);
+    /* measured: 3.24e-4, 7.70e-5, 1.69e-5, 3.81e-5, 76.9 % (the lifting ropes by the
+     * compensating ropes' criterion: C1_Y 3.0e-3; the stiffness and transport shares in full
+     * for every family: 39.8 %) */
+    CHECK(e[0] < 3.6e-4, "C1_Y within 3.6e-4 of the tightly converged trip (L2): %.2e", e[0]);
+    CHECK(e[1] < 8.5e-5, "C2_Y within 8.5e-5: %.2e", e[1]);
+    CHECK(e[2] < 1.9e-5, "C1_U_dyn within 1.9e-5: %.2e", e[2]);
+    CHECK(e[3] < 4.2e-5, "P_U_dyn within 4.2e-5: %.2e", e[3]);
+    CHECK(share_def > 0.7, "single corrections for more than 70 %% of the lateral families: %.1f %%", 100 * share_def);
+    CHECK(share_tight < 0.01, "hardly any at newton_tol = 1e-6 (the bound follows the tolerance): %.3f %%", 100 * share_tight);
+    for (int c = 0; c < N_CH; c++) free(def[c]), free(tight[c]);
+    return tu_finish();
+}
