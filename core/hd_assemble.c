@@ -16,6 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "hd_kernels.h"
 #include "hd_model.h"
 
 hd_status hd_step_matrices_alloc(hd_step_matrices *sm, const hd_model *m)
@@ -153,9 +154,8 @@ void hd_residual(const hd_model *m, const hd_frame *fr, const hd_step_matrices *
 void hd_constraint_residual(const hd_model *m, const hd_frame *fr, const double *q, double *phi)
 {
     for (int c = 0; c < m->n_con; c++) {
-        double v = -fr->g[c];
-        for (int t = m->con_start[c]; t < m->con_start[c + 1]; t++)
-            v += m->con_coef[t] * q[m->con_dof[t]];
+        double v = hd_dot(m->con_len[c], m->con_row[c], q + m->con_base[c]) - fr->g[c];
+        for (int k = 0; k < m->con_nb[c]; k++) v += m->con_bcoef[c][k] * q[m->con_bdof[c][k]];
         phi[c] = v;
     }
 }

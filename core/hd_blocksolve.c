@@ -51,10 +51,22 @@ hd_status hd_blocksolve_init(hd_blocksolve *bs, const hd_model *m, hd_error *err
         const hd_block *b = &bs->blk[bs->con_blk[c]];
         bs->g_row[c] = p, p += b->n;
         bs->w_col[c] = p, p += b->n;
-        /* the constraint's G row restricted to its block (the basis values at the end) */
+        /* the constraint's G row restricted to its block (the basis values at the end), and
+         * its body terms; the solve relies on there being no others */
+        int first_body = m->n_q - m->n_body;
         for (int t = m->con_start[c]; t < m->con_start[c + 1]; t++) {
-            int d = m->con_dof[t] - b->off;
-            if (d >= 0 && d < b->n) bs->g_row[c][d] = m->con_coef[t];
+            int dof = m->con_dof[t], d = dof - b->off;
+            if (d >= 0 && d < b->n) {
+                bs->g_row[c][d] += m->con_coef[t];
+            } else if (dof >= first_body && bs->con_nb[c] < 2) {
+                int k = bs->con_nb[c]++;
+                bs->con_bdof[c][k] = dof;
+                bs->con_bcoef[c][k] = m->con_coef[t];
+            } else {
+                hd_blocksolve_free(bs);
+                return hd_error_set(err, HD_ENUMERIC, "the block solver cannot take constraint %s: a term outside its block and the bodies",
+                                    m->con[c].name);
+            }
         }
     }
     return HD_OK;
@@ -139,6 +151,16 @@ hd_status hd_blocksolve_factor(hd_blocksolve *bs, const hd_frame *fr, double cm,
     }
     if (nc > 0 && hd_lu_factor(nc, bs->Z, bs->Zpiv))
         return hd_error_set(err, HD_ENUMERIC, "the constraints are dependent (Schur complement singular)");
+    for (int j = 0; j < nc; j++) {
+        double *col = bs->Zinv + (size_t)j * nc;
+        memset(col, 0, (size_t)nc * sizeof(double));
+        col[j] = 1.0;
+        hd_lu_solve(nc, bs->Z, bs->Zpiv, col);
+    }
+    int first_body = m->n_q - m->n_body;
+    for (int c = 0; c < nc; c++)
+        for (int k = 0; k < bs->con_nb[c]; k++)
+            bs->con_bcoef_d[c][k] = bs->con_bcoef[c][k] / bs->body_d[bs->con_bdof[c][k] - first_body];
     bs->n_factor++;
     return HD_OK;
 }
@@ -165,24 +187,22 @@ void hd_blocksolve_solve_lateral(hd_blocksolve *bs, double *b, unsigned zero_lat
     }
     for (int k = 0; k < m->n_body; k++) b[hd_model_body_dof(m, k)] /= bs->body_d[k];
     /* z = G x0 - c */
-    double *y = bs->y;
-    for (int c = 0; c < nc; c++) {
-        double z = -b[nq + c];
-        for (int t = m->con_start[c]; t < m->con_start[c + 1]; t++) z += m->con_coef[t] * b[m->con_dof[t]];
-        y[c] = z;
-    }
-    if (nc > 0) hd_lu_solve(nc, bs->Z, bs->Zpiv, y);
-    /* x = x0 - W y */
-    int first_body = nq - m->n_body;
+    double *y = bs->y, *z = bs->z;
     for (int c = 0; c < nc; c++) {
         const hd_block *bl = &bs->blk[bs->con_blk[c]];
-        double yc = y[c], *x = b + bl->off;
-        const double *w = bs->w_col[c];
+        double v = hd_dot(bl->n, bs->g_row[c], b + bl->off) - b[nq + c];
+        for (int k = 0; k < bs->con_nb[c]; k++) v += bs->con_bcoef[c][k] * b[bs->con_bdof[c][k]];
+        z[c] = v;
+        y[c] = 0.0;
+    }
+    hd_gemv_add(nc, nc, bs->Zinv, z, y);
+    /* x = x0 - W y */
+    for (int c = 0; c < nc; c++) {
+        const hd_block *bl = &bs->blk[bs->con_blk[c]];
+        double yc = y[c], *restrict x = b + bl->off;
+        const double *restrict w = bs->w_col[c];
         for (int i = 0; i < bl->n; i++) x[i] -= w[i] * yc;
-        for (int t = m->con_start[c]; t < m->con_start[c + 1]; t++) {
-            int d = m->con_dof[t];
-            if (d >= first_body) b[d] -= m->con_coef[t] / bs->body_d[d - first_body] * yc;
-        }
+        for (int k = 0; k < bs->con_nb[c]; k++) b[bs->con_bdof[c][k]] -= bs->con_bcoef_d[c][k] * yc;
         b[nq + c] = yc;
     }
 }

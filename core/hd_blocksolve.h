@@ -34,9 +34,15 @@ typedef struct {
     /* constraint c: its block, its G row on that block (dense) and W = A^-1 G^T */
     int con_blk[HD_MAX_CONSTRAINTS];
     double *g_row[HD_MAX_CONSTRAINTS], *w_col[HD_MAX_CONSTRAINTS];
+    /* and its terms on body coordinates: count, coordinate, coefficient, coefficient over
+     * the body's block (renewed with the factors) */
+    int con_nb[HD_MAX_CONSTRAINTS], con_bdof[HD_MAX_CONSTRAINTS][2];
+    double con_bcoef[HD_MAX_CONSTRAINTS][2], con_bcoef_d[HD_MAX_CONSTRAINTS][2];
     double Z[HD_MAX_CONSTRAINTS * HD_MAX_CONSTRAINTS];
+    double Zinv[HD_MAX_CONSTRAINTS * HD_MAX_CONSTRAINTS]; /* column-major: y = Zinv z is one
+                                                            * small matrix-vector product */
     int Zpiv[HD_MAX_CONSTRAINTS];
-    double y[HD_MAX_CONSTRAINTS];
+    double y[HD_MAX_CONSTRAINTS], z[HD_MAX_CONSTRAINTS];
     double *tmp;         /* one block's right-hand side */
     double *mem;
     int *imem;

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "hd_kernels.h"
 #include "hd_rope_ops.h"
 
 void hd_integrator_default_params(hd_integrator_params *p)
@@ -90,12 +91,7 @@ void hd_integrator_free(hd_integrator *it)
 
 static double norm_inf(const double *x, int n)
 {
-    double v = 0;
-    for (int i = 0; i < n; i++) {
-        double a = fabs(x[i]);
-        if (a > v || a != a) v = a; /* keeps a NaN */
-    }
-    return v;
+    return hd_norm_inf(n, x); /* NaN when x holds one */
 }
 
 static void set_frame(hd_integrator *it, double t)
@@ -296,7 +292,6 @@ static unsigned one_correction_lateral(const hd_integrator *it, double h, double
 static double apply_update(hd_integrator *it, double gp, double bp, double s)
 {
     int nq = it->m->n_q, nc = it->m->n_con;
-    double dn = 0;
     const double *restrict rhs = it->rhs;
     double *restrict q1 = it->q1, *restrict qd1 = it->qd1, *restrict qdd1 = it->qdd1;
     for (int i = 0; i < nq; i++) {
@@ -305,11 +300,8 @@ static double apply_update(hd_integrator *it, double gp, double bp, double s)
         qd1[i] += gp * d;
         qdd1[i] += bp * d;
     }
-    for (int i = 0; i < nq; i++) {
-        double a = fabs(rhs[i]);
-        if (a > dn || a != a) dn = a;  /* keeps a NaN */
-    }
-    for (int c = 0; c < nc; c++) it->lambda1[c] -= it->rhs[nq + c] / s;
+    double dn = hd_norm_inf(nq, rhs), inv_s = 1 / s;  /* dn is NaN when the update holds one */
+    for (int c = 0; c < nc; c++) it->lambda1[c] -= it->rhs[nq + c] * inv_s;
     return dn;
 }
 

@@ -33,6 +33,25 @@ void hd_gemv5_add(int m, int n, const double *restrict X0, double c0, const doub
     }
 }
 
+double hd_norm_inf(int n, const double *restrict x)
+{
+    double m0 = 0, m1 = 0, m2 = 0, m3 = 0, z = 0;
+    int i = 0;
+    for (; i + 4 <= n; i += 4) {
+        double a0 = fabs(x[i]), a1 = fabs(x[i + 1]), a2 = fabs(x[i + 2]), a3 = fabs(x[i + 3]);
+        m0 = a0 > m0 ? a0 : m0, m1 = a1 > m1 ? a1 : m1;
+        m2 = a2 > m2 ? a2 : m2, m3 = a3 > m3 ? a3 : m3;
+        z += (x[i] + x[i + 1]) * 0.0 + (x[i + 2] + x[i + 3]) * 0.0; /* NaN from a NaN or an infinity */
+    }
+    for (; i < n; i++) {
+        double a = fabs(x[i]);
+        m0 = a > m0 ? a : m0;
+        z += x[i] * 0.0;
+    }
+    double m = fmax(fmax(m0, m1), fmax(m2, m3));
+    return z == z || isinf(m) ? m : NAN;
+}
+
 double hd_dot(int n, const double *restrict a, const double *restrict b)
 {
     double s = 0;

@@ -42,6 +42,11 @@ void hd_arrow_mv_add(int n, int p, const double *restrict col, const double *res
                      const double *restrict diag, double c, const double *restrict x,
                      double *restrict y);
 
+/* max_i |x_i|; NaN when x holds a NaN (an infinity gives infinity): the iteration's tests
+ * see a non-finite state. Four independent maxima, so that the loop is not one long chain
+ * of dependent compares (it was 5 % of a step at N = 8). */
+double hd_norm_inf(int n, const double *restrict x);
+
 double hd_dot(int n, const double *restrict a, const double *restrict b);
 
 /* Y = sum_k c_k X_k over n * n entries (the iteration matrix from the Galerkin integrals). */

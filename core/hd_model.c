@@ -28,6 +28,7 @@ void hd_model_free(hd_model *m)
     free(m->con_start);
     free(m->con_dof);
     free(m->con_coef);
+    free(m->con_row_mem);
     hd_model_init(m);
 }
 
@@ -237,6 +238,34 @@ static hd_status build_constraint_rows(hd_model *m)
         k += nt;
     }
     m->con_start[m->n_con] = k;
+    /* the dense form */
+    size_t dense = 0;
+    for (int c = 0; c < m->n_con; c++) {
+        const hd_section *s = &m->sec[m->con[c].sec];
+        dense += (size_t)(m->con[c].field == HD_FIELD_U ? s->nu : s->ny);
+    }
+    m->con_row_mem = calloc(dense + 1, sizeof(double));
+    if (!m->con_row_mem) return HD_ESYSTEM;
+    double *p = m->con_row_mem;
+    for (int c = 0; c < m->n_con; c++) {
+        const hd_section *s = &m->sec[m->con[c].sec];
+        int u = m->con[c].field == HD_FIELD_U;
+        m->con_base[c] = s->off + (u ? 0 : s->nu);
+        m->con_len[c] = u ? s->nu : s->ny;
+        m->con_row[c] = p;
+        p += m->con_len[c];
+        m->con_nb[c] = 0;
+        for (int t = m->con_start[c]; t < m->con_start[c + 1]; t++) {
+            int d = m->con_dof[t] - m->con_base[c];
+            if (d >= 0 && d < m->con_len[c]) {
+                m->con_row[c][d] += m->con_coef[t];
+            } else {
+                if (m->con_nb[c] == 2) return HD_ESYSTEM; /* hd_constraint has two body terms at most */
+                m->con_bdof[c][m->con_nb[c]] = m->con_dof[t];
+                m->con_bcoef[c][m->con_nb[c]++] = m->con_coef[t];
+            }
+        }
+    }
     return HD_OK;
 }
 

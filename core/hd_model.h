@@ -106,6 +106,14 @@ typedef struct {
     int *con_start;                 /* offsets into con_map (2 entries per term) */
     int *con_dof;                   /* the coordinates of the terms */
     double *con_coef;               /* and their coefficients in G */
+    /* the same rows for the time step's kernels: constraint c's row on its rope family, dense
+     * (con_len[c] values from coordinate con_base[c], zeros included), and its at most two
+     * body terms */
+    int con_base[HD_MAX_CONSTRAINTS], con_len[HD_MAX_CONSTRAINTS];
+    double *con_row[HD_MAX_CONSTRAINTS];
+    int con_nb[HD_MAX_CONSTRAINTS], con_bdof[HD_MAX_CONSTRAINTS][2];
+    double con_bcoef[HD_MAX_CONSTRAINTS][2];
+    double *con_row_mem;
     int gauss_points;               /* 0: 2 max(nu, ny) + 8 per section (set before finalize) */
     int finalized;
 } hd_model;

@@ -57,7 +57,9 @@ static void coupling(const hd_section *sc, double l, const double *qu, const dou
                      double *ru, double *ry, double *w)
 {
     int nu = sc->nu, ny = sc->ny, nq = sc->nq;
-    double *U = w, *Y = w + nq, *su = w + 2 * nq, *sy = w + 3 * nq;
+    /* four disjoint parts of the scratch: restrict lets the Gauss-point loop vectorise */
+    double *restrict U = w, *restrict Y = w + nq, *restrict su = w + 2 * nq, *restrict sy = w + 3 * nq;
+    const double *restrict qw = sc->qw;
     memset(Y, 0, (size_t)nq * sizeof(double));
     hd_gemv_add(nq, ny, sc->dYc, qy, Y);
     int any = 0;
@@ -67,7 +69,7 @@ static void coupling(const hd_section *sc, double l, const double *qu, const dou
     hd_gemv_add(nq, nu, sc->dUc, qu, U);
     double c2 = sc->EA / (l * l), c3 = sc->EA / (2 * l * l * l);
     for (int g = 0; g < nq; g++) {
-        double wg = sc->qw[g], y = Y[g];
+        double wg = qw[g], y = Y[g];
         su[g] = wg * 0.5 * c2 * y * y;
         sy[g] = wg * (c2 * U[g] * y + c3 * y * y * y);
     }
@@ -106,9 +108,12 @@ void hd_residual_rows(const hd_model *m, const hd_frame *fr, const double *q, co
         int d = hd_model_body_dof(m, b);
         r[d] = fr->body_m[b] * qdd[d] + m->body[b].c * qd[d] + m->body[b].k * q[d] - fr->body_f[b];
     }
-    for (int c = 0; c < m->n_con; c++)
-        for (int t = m->con_start[c]; t < m->con_start[c + 1]; t++)
-            r[m->con_dof[t]] -= m->con_coef[t] * lambda[c];
+    for (int c = 0; c < m->n_con; c++) {
+        double l = lambda[c], *restrict rc = r + m->con_base[c];
+        const double *restrict g = m->con_row[c];
+        for (int i = 0; i < m->con_len[c]; i++) rc[i] -= g[i] * l;
+        for (int k = 0; k < m->con_nb[c]; k++) r[m->con_bdof[c][k]] -= m->con_bcoef[c][k] * l;
+    }
     for (int s = 0; s < m->n_sec; s++)
         if (skip_lateral >> s & 1u) memset(r + m->sec[s].off + m->sec[s].nu, 0, (size_t)m->sec[s].ny * sizeof(double));
 }
