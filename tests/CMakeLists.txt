@@ -22,6 +22,7 @@ add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_
 hd_test(trip)
 hd_test(failure)
 hd_test(numfmt)
+hd_test(kernels)
 hd_test(convergence)
 hd_test(single_correction)
 target_link_libraries(test_numfmt hd_numfmt)
