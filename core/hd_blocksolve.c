@@ -1,6 +1,7 @@
 /* hd_blocksolve.c - block LU with a Schur complement on the constraints (hd_blocksolve.h). */
 #include "hd_blocksolve.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -143,10 +144,12 @@ hd_status hd_blocksolve_factor(hd_blocksolve *bs, const hd_frame *fr, double cm,
             int bi[2];
             double ci[2];
             int ni = body_terms(m, i, bi, ci);
+            double zb = 0;
             for (int p = 0; p < ni; p++)
                 for (int q = 0; q < nj; q++)
-                    if (bi[p] == bj[q]) z += ci[p] * cj[q] / bs->body_d[bi[p]];
-            bs->Z[j * nc + i] = z;
+                    if (bi[p] == bj[q]) zb += ci[p] * cj[q] / bs->body_d[bi[p]];
+            bs->Z[j * nc + i] = bs->Z0[j * nc + i] = z + zb;
+            bs->Zbody[j * nc + i] = zb;
         }
     }
     if (nc > 0 && hd_lu_factor(nc, bs->Z, bs->Zpiv))
@@ -161,8 +164,66 @@ hd_status hd_blocksolve_factor(hd_blocksolve *bs, const hd_frame *fr, double cm,
     for (int c = 0; c < nc; c++)
         for (int k = 0; k < bs->con_nb[c]; k++)
             bs->con_bcoef_d[c][k] = bs->con_bcoef[c][k] / bs->body_d[bs->con_bdof[c][k] - first_body];
+    bs->zs_valid = 0;
     bs->n_factor++;
     return HD_OK;
+}
+
+/* y = Zs^-1 z for Zs = Z + E D E^T, the Schur complement with the constraints S of the
+ * blocks scaled by f != 1 (bscale) changed by D = (f - 1) G_b inv_b G_b^T on their pairs, by
+ * the Woodbury identity on the factored Z:
+ *     Zs^-1 = Z^-1 - Z^-1 E (I + D E^T Z^-1 E)^-1 D E^T Z^-1,
+ * with the small matrix I + D Z^-1_SS (at most two constraints per block) factored once for
+ * the scales of a step. */
+static void scaled_schur_solve(hd_blocksolve *bs, const double *bscale, const double *z, double *y)
+{
+    int nc = bs->m->n_con;
+    int same = bs->zs_valid;
+    for (int k = 0; k < bs->n_blocks && same; k++) same = bs->zs_scale[k] == bscale[k];
+    if (!same) {
+        int ns = 0;
+        for (int c = 0; c < nc; c++)
+            if (bscale[bs->con_blk[c]] != 1.0) bs->zs_set[ns++] = c;
+        bs->zs_n = ns;
+        /* D (ns x ns, column-major), then K = I + D Zinv_SS */
+        for (int b = 0; b < ns; b++)
+            for (int a = 0; a < ns; a++) {
+                int i = bs->zs_set[a], j = bs->zs_set[b];
+                double d = 0;
+                if (bs->con_blk[i] == bs->con_blk[j])
+                    d = (bscale[bs->con_blk[i]] - 1) * (bs->Z0[j * nc + i] - bs->Zbody[j * nc + i]);
+                bs->zs_D[b * ns + a] = d;
+            }
+        for (int b = 0; b < ns; b++) {
+            const double *zcol = bs->Zinv + (size_t)bs->zs_set[b] * nc;
+            for (int a = 0; a < ns; a++) bs->Zs[b * ns + a] = a == b ? 1.0 : 0.0;
+            for (int e = 0; e < ns; e++) {
+                double ze = zcol[bs->zs_set[e]];
+                const double *dcol = bs->zs_D + (size_t)e * ns;
+                for (int a = 0; a < ns; a++) bs->Zs[b * ns + a] += dcol[a] * ze; /* D has a few nonzeros */
+            }
+        }
+        bs->zs_valid = hd_lu_factor(ns, bs->Zs, bs->Zs_piv) == 0;
+        memcpy(bs->zs_scale, bscale, (size_t)bs->n_blocks * sizeof(double));
+    }
+    for (int c = 0; c < nc; c++) y[c] = 0.0;
+    hd_gemv_add(nc, nc, bs->Zinv, z, y);
+    if (!bs->zs_valid) {
+        for (int c = 0; c < nc; c++) y[c] = NAN;  /* the step fails and is retried */
+        return;
+    }
+    int ns = bs->zs_n;
+    double u[HD_MAX_CONSTRAINTS];
+    for (int a = 0; a < ns; a++) {
+        double t = 0;
+        for (int e = 0; e < ns; e++) t += bs->zs_D[e * ns + a] * y[bs->zs_set[e]];
+        u[a] = t;
+    }
+    hd_lu_solve(ns, bs->Zs, bs->Zs_piv, u);
+    for (int a = 0; a < ns; a++) {
+        const double *col = bs->Zinv + (size_t)bs->zs_set[a] * nc;
+        for (int c = 0; c < nc; c++) y[c] -= col[c] * u[a];
+    }
 }
 
 void hd_blocksolve_solve(hd_blocksolve *bs, double *b)
@@ -175,6 +236,13 @@ void hd_blocksolve_solve_lateral(hd_blocksolve *bs, double *b, unsigned zero_lat
 {
     const hd_model *m = bs->m;
     int nq = m->n_q, nc = m->n_con;
+    double bscale[2 * HD_MAX_SECTIONS];
+    int scaled = 0;
+    for (int k = 0; k < bs->n_blocks; k++) {
+        const hd_block *bl = &bs->blk[k];
+        bscale[k] = bl->field == HD_FIELD_Y && lateral_scale ? lateral_scale[bl->sec] : 1.0;
+        scaled |= bscale[k] != 1.0;
+    }
     for (int k = 0; k < bs->n_blocks; k++) {
         hd_block *bl = &bs->blk[k];
         double *x = b + bl->off;
@@ -195,13 +263,22 @@ void hd_blocksolve_solve_lateral(hd_blocksolve *bs, double *b, unsigned zero_lat
         z[c] = v;
         y[c] = 0.0;
     }
-    hd_gemv_add(nc, nc, bs->Zinv, z, y);
+    if (!scaled) {
+        hd_gemv_add(nc, nc, bs->Zinv, z, y);
+    } else {
+        /* blocks whose inverse is scaled by f scale W and their part of Z by f too, so that
+         * the constraints hold and the multipliers act through the same inverse as the rest
+         * of the correction (with W unscaled, a correction driven through the constraints
+         * was off by 1 - f, up to the 2 % drift of a block: measured, it was most of what
+         * the single corrections added to C1_Y's iteration error). */
+        scaled_schur_solve(bs, bscale, z, y);
+    }
     /* x = x0 - W y */
     for (int c = 0; c < nc; c++) {
         const hd_block *bl = &bs->blk[bs->con_blk[c]];
-        double yc = y[c], *restrict x = b + bl->off;
+        double yc = y[c], yw = yc * bscale[bs->con_blk[c]], *restrict x = b + bl->off;
         const double *restrict w = bs->w_col[c];
-        for (int i = 0; i < bl->n; i++) x[i] -= w[i] * yc;
+        for (int i = 0; i < bl->n; i++) x[i] -= w[i] * yw;
         for (int k = 0; k < bs->con_nb[c]; k++) b[bs->con_bdof[c][k]] -= bs->con_bcoef_d[c][k] * yc;
         b[nq + c] = yc;
     }

@@ -41,6 +41,13 @@ typedef struct {
     double Z[HD_MAX_CONSTRAINTS * HD_MAX_CONSTRAINTS];
     double Zinv[HD_MAX_CONSTRAINTS * HD_MAX_CONSTRAINTS]; /* column-major: y = Zinv z is one
                                                             * small matrix-vector product */
+    /* Z before its factorisation and its body part alone: a solve with scaled lateral blocks
+     * corrects Z^-1 for the scales from them (hd_blocksolve_solve_lateral) */
+    double Z0[HD_MAX_CONSTRAINTS * HD_MAX_CONSTRAINTS], Zbody[HD_MAX_CONSTRAINTS * HD_MAX_CONSTRAINTS];
+    double Zs[HD_MAX_CONSTRAINTS * HD_MAX_CONSTRAINTS];   /* I + D Zinv_SS, factored, for the */
+    double zs_D[HD_MAX_CONSTRAINTS * HD_MAX_CONSTRAINTS]; /* scales zs_scale (scaled_schur_solve) */
+    int Zs_piv[HD_MAX_CONSTRAINTS], zs_valid, zs_n, zs_set[HD_MAX_CONSTRAINTS];
+    double zs_scale[2 * HD_MAX_SECTIONS];
     int Zpiv[HD_MAX_CONSTRAINTS];
     double y[HD_MAX_CONSTRAINTS], z[HD_MAX_CONSTRAINTS];
     double *tmp;         /* one block's right-hand side */
@@ -63,9 +70,10 @@ hd_status hd_blocksolve_factor(hd_blocksolve *bs, const hd_frame *fr, double cm,
 void hd_blocksolve_solve(hd_blocksolve *bs, double *b);
 
 /* The same with the lateral blocks of the sections in zero_lateral known to have a zero
- * right-hand side (skipped), and A^-1 b of the other lateral blocks multiplied by
- * lateral_scale[section] (NULL: 1). The constraints hold exactly either way (y follows
- * from G x0). */
+ * right-hand side (skipped), and the inverse of the other lateral blocks multiplied by
+ * lateral_scale[section] (NULL: 1), for the right-hand side and for the constraint forces
+ * alike: the Schur complement is then formed and factored for those scales (once while
+ * they stay the same). The constraints hold exactly either way. */
 void hd_blocksolve_solve_lateral(hd_blocksolve *bs, double *b, unsigned zero_lateral,
                                  const double *lateral_scale);
 

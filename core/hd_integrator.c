@@ -219,16 +219,6 @@ static double slope_bound(const double *x, const double *slope_max, int n)
     return b;
 }
 
-/* Whether an end of section s's lateral family moves by prescription (the drum's lateral
- * excitation) at the frame. */
-static int lateral_end_driven(const hd_model *m, const hd_frame *fr, int s)
-{
-    for (int c = 0; c < m->n_con; c++)
-        if (m->con[c].sec == s && m->con[c].field == HD_FIELD_Y && (fr->g[c] != 0.0 || fr->g_dd[c] != 0.0))
-            return 1;
-    return 0;
-}
-
 /* The sections whose lateral family takes one Newton correction: those whose first
  * correction is exact but for a share below `share`. The lateral equations are linear but
  * for the coupling forces, so that correction's error relative to itself is the part of the
@@ -245,13 +235,11 @@ static int lateral_end_driven(const hd_model *m, const hd_frame *fr, int s)
  *     its coefficient (the transport's share of the block is gamma h 2 |v| n pi s / l, s the
  *     map's stretch).
  * The mass part (rho l, c l) is brought to the present length exactly by scaling the
- * correction by l_f / l. A family whose end is driven (the lifting ropes, by the drum's
- * lateral excitation) keeps the earlier, stricter criterion: the stiffness share plus the
- * whole transport share below `share`. With the estimate above, the lifting ropes' one
- * correction moved C1_Y from a tightly converged run by 3.0e-3 instead of 3.2e-4 (L2);
- * counting the transport by its stale part alone, by 9.1e-4; which term of their error the
- * estimate misses was not found. For the undriven compensating ropes the estimate changes
- * C2_Y's distance by less than 5 % (docs/model.md, "Structured solve"). */
+ * block's inverse by l_f / l, for the constraint forces too (hd_blocksolve_solve_lateral).
+ * Before 2026-12 the criterion was the stiffness and transport shares themselves below
+ * `share`, which kept the compensating ropes iterating through most of the trip (their
+ * transport share is 3 % at 400 m) although at constant speed their transport part is not
+ * stale at all (docs/model.md, "Structured solve"). */
 static unsigned one_correction_lateral(const hd_integrator *it, double h, double share, double *scale)
 {
     const hd_model *m = it->m;
@@ -278,8 +266,6 @@ static unsigned one_correction_lateral(const hd_integrator *it, double h, double
         double stale_b = fabs(transport_coefficient(&c, gp) - it->block_yb[s]);
         double err = stiff * (stale_k + tangent + fabs(1 - lf / l)) +
                      stale_b * it->beta * h * h * n * M_PI * stretch / (sc->rho * l);
-        if (lateral_end_driven(m, &it->frame, s))
-            err = stiff + it->gamma * h * 2 * fabs(f->v) * n * M_PI * stretch / l;
         if (err < share) {
             mask |= 1u << s;
             scale[s] = lf / l;  /* the mass part follows l since the factorisation */

@@ -2,10 +2,12 @@
  * adds little to the iteration error. The whole default trip (acceleration, constant speed
  * and deceleration: every kind of stale block) at the default newton_tol = 0.01, against
  * the same trip converged to newton_tol = 1e-6, where every family iterates. The bounds are
- * the measured distances with a margin; counting the lifting ropes by the compensating
- * ropes' criterion (their transport by its stale part) moves C1_Y ten times as far and
- * fails the C1_Y check, and a criterion that never lets a family through fails the share
- * check (docs/model.md, "Structured solve"). */
+ * the measured distances with a margin. A block solve that scales a family's inverse for
+ * its length but not the constraint forces through it (the code before 2026-12-19) moves
+ * C1_Y 3.0e-3 from the tight run and fails the C1_Y check; the earlier criterion (the
+ * stiffness and transport shares in full) lets 40 % of the families through and fails the
+ * share check, and so does a criterion that never lets one through (docs/model.md,
+ * "Structured solve"). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -57,14 +59,12 @@ int main(void)
     printf("distance from newton_tol = 1e-6 over the trip: C1_Y %.2e, C2_Y %.2e, C1_U_dyn %.2e, P_U_dyn %.2e; "
            "single corrections %.1f %% of the lateral families (tight: %.1f %%)\n",
            e[0], e[1], e[2], e[3], 100 * share_def, 100 * share_tight);
-    /* measured: 3.24e-4, 7.70e-5, 1.69e-5, 3.81e-5, 76.9 % (the lifting ropes by the
-     * compensating ropes' criterion: C1_Y 3.0e-3; the stiffness and transport shares in full
-     * for every family: 39.8 %) */
-    CHECK(e[0] < 3.6e-4, "C1_Y within 3.6e-4 of the tightly converged trip (L2): %.2e", e[0]);
-    CHECK(e[1] < 8.5e-5, "C2_Y within 8.5e-5: %.2e", e[1]);
-    CHECK(e[2] < 1.9e-5, "C1_U_dyn within 1.9e-5: %.2e", e[2]);
-    CHECK(e[3] < 4.2e-5, "P_U_dyn within 4.2e-5: %.2e", e[3]);
-    CHECK(share_def > 0.7, "single corrections for more than 70 %% of the lateral families: %.1f %%", 100 * share_def);
+    /* measured: 1.62e-4, 9.98e-6, 1.52e-5, 3.63e-5, 91.6 % */
+    CHECK(e[0] < 1.8e-4, "C1_Y within 1.8e-4 of the tightly converged trip (L2): %.2e", e[0]);
+    CHECK(e[1] < 1.15e-5, "C2_Y within 1.15e-5: %.2e", e[1]);
+    CHECK(e[2] < 1.7e-5, "C1_U_dyn within 1.7e-5: %.2e", e[2]);
+    CHECK(e[3] < 4.0e-5, "P_U_dyn within 4.0e-5: %.2e", e[3]);
+    CHECK(share_def > 0.85, "single corrections for more than 85 %% of the lateral families: %.1f %%", 100 * share_def);
     CHECK(share_tight < 0.01, "hardly any at newton_tol = 1e-6 (the bound follows the tolerance): %.3f %%", 100 * share_tight);
     for (int c = 0; c < N_CH; c++) free(def[c]), free(tight[c]);
     return tu_finish();
