@@ -135,11 +135,10 @@ int main(int argc, char **argv)
                 return 1;
             }
             hd_status st;
-            double c0 = cpu_all(), set_up = 0;
+            double c0 = cpu_all();
             if (br.api) {
                 hd_cosim_params cp = {.tol = 1e-9, .max_iter = 30, .settings = br.settings, .n_settings = br.n_settings};
                 st = hd_run_trip_cosim(&sc, br.api, &cp, 0, 0, NULL, NULL, &res, &err);
-                if (st == HD_OK) set_up = res.cosim.init_wall_s;
             } else {
                 hd_hoist *h = malloc(sizeof *h);
                 st = hd_hoist_build(h, &sc, 1, &err);
@@ -154,7 +153,7 @@ int main(int argc, char **argv)
                 fprintf(stderr, "%s: %s\n", list[b].spec, err.msg);
                 return 1;
             }
-            wall[b][r] = res.wall_s - set_up;
+            wall[b][r] = res.wall_s;  /* the run's wall time already excludes the set-up (hd_run.c) */
             cput[b][r] = c1 - c0 - (br.api ? res.cosim.init_cpu_s : 0);
             if (r > 0) hd_run_result_free(&last[b]);
             last[b] = res;

@@ -231,6 +231,25 @@ void hd_blocksolve_solve(hd_blocksolve *bs, double *b)
     hd_blocksolve_solve_lateral(bs, b, 0u, NULL);
 }
 
+void hd_blocksolve_solve_constraints(hd_blocksolve *bs, double *b)
+{
+    const hd_model *m = bs->m;
+    int nq = m->n_q, nc = m->n_con;
+    /* x0 = A^-1 0 = 0: y = Z^-1 (-c), x = -W y */
+    double *y = bs->y, *z = bs->z;
+    for (int c = 0; c < nc; c++) z[c] = -b[nq + c], y[c] = 0.0;
+    hd_gemv_add(nc, nc, bs->Zinv, z, y);
+    memset(b, 0, (size_t)nq * sizeof(double));
+    for (int c = 0; c < nc; c++) {
+        const hd_block *bl = &bs->blk[bs->con_blk[c]];
+        double yc = y[c], *restrict x = b + bl->off;
+        const double *restrict w = bs->w_col[c];
+        for (int i = 0; i < bl->n; i++) x[i] -= w[i] * yc;
+        for (int k = 0; k < bs->con_nb[c]; k++) b[bs->con_bdof[c][k]] -= bs->con_bcoef_d[c][k] * yc;
+        b[nq + c] = yc;
+    }
+}
+
 void hd_blocksolve_solve_lateral(hd_blocksolve *bs, double *b, unsigned zero_lateral,
                                  const double *lateral_scale)
 {

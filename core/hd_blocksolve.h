@@ -69,6 +69,10 @@ hd_status hd_blocksolve_factor(hd_blocksolve *bs, const hd_frame *fr, double cm,
 /* Solves [A G^T; G 0] [x; y] = [b_q; b_c] in place (b has n_q + n_con entries). */
 void hd_blocksolve_solve(hd_blocksolve *bs, double *b);
 
+/* The same for a right-hand side that is zero but for the constraint rows (the ends moved):
+ * the blocks' products are skipped. */
+void hd_blocksolve_solve_constraints(hd_blocksolve *bs, double *b);
+
 /* The same with the lateral blocks of the sections in zero_lateral known to have a zero
  * right-hand side (skipped), and the inverse of the other lateral blocks multiplied by
  * lateral_scale[section] (NULL: 1), for the right-hand side and for the constraint forces

@@ -173,7 +173,7 @@ static hd_status rope_step(hd_cosim *cs, double h, const double *pos, int again,
         st = hd_integrator_shift_ends(&cs->it, h, &ignored);
     }
     if (st != HD_OK) {
-        hd_integrator_restore(&cs->it, &cs->snap);
+        if (again) hd_integrator_restore(&cs->it, &cs->snap); /* the first pass starts from it */
         st = hd_integrator_advance(&cs->it, h, err);
     }
     if (st == HD_OK) hd_hoist_rope_forces(&cs->hoist, cs->it.lambda, f);

@@ -545,9 +545,8 @@ hd_status hd_integrator_shift_ends(hd_integrator *it, double h, hd_error *err)
     double bp = (1 - am) / (h * h * be * (1 - af)), gp = ga / (h * be), s = be * h * h;
     set_frame(it, it->t);
     hd_constraint_residual(m, &it->frame, it->q, it->phi);
-    memset(it->rhs, 0, (size_t)nq * sizeof(double));
     for (int c = 0; c < nc; c++) it->rhs[nq + c] = -it->phi[c];
-    hd_blocksolve_solve(&it->bs, it->rhs);
+    hd_blocksolve_solve_constraints(&it->bs, it->rhs);
     /* the accepted arrays: q, qd, qdd move as a Newton correction, the algorithmic
      * acceleration as accept() makes it from qdd */
     double ca = (1 - af) / (1 - am);

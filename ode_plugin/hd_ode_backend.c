@@ -1,15 +1,21 @@
 /* The ODE backend: conveyances and pulley as Open Dynamics Engine bodies.
  *
- * ODE's plane is x (lateral) and y (vertical, our z); a Plane2D joint keeps each body in it
- * with rotation about the normal only, and its motors lock what the body may not do: the
- * conveyances' rotation, the pulley's lateral motion (it runs in a slide rail). Gravity is
- * off (the rope pre-stress carries it) and every load comes from the rope core.
- *
- * Options (--backend ode:step=quick,iterations=50): step=world is dWorldStep, ODE's direct
- * (accurate) solver of the joint constraints; step=quick is dWorldQuickStep, its iterative
- * SOR solver with the given number of iterations. Either integrates a free body with a
- * constant force by semi-implicit Euler; they differ in how exactly the Plane2D motors
- * hold the locked degrees of freedom (docs/backends.md). */
+ * ODE's plane is x (lateral) and y (vertical, our z). Gravity is off (the rope pre-stress
+ * carries it) and every load comes from the rope core. The bodies may not leave the plane,
+ * the conveyances may not rotate and the pulley may not move laterally (it runs in a slide
+ * rail); two ways to hold that (option locks):
+ *   - projection (default): free bodies, loaded on their free degrees of freedom only and
+ *     put back on the plane after each step, as the Bullet plugin's axis factors do. No load
+ *     ever acts on a locked degree of freedom, so nothing has to hold it;
+ *   - joint: a Plane2D joint per body, whose motors lock what the body may not do; ODE's
+ *     constraint solver then holds them. Its forces are zero here (the full trip's
+ *     timeseries.csv is identical to every printed digit to the projection's) and it costs
+ *     a fifth of a co-simulated trip's CPU time (docs/backends.md).
+ * step=world is dWorldStep, ODE's direct solver of the joints; step=quick is
+ * dWorldQuickStep, its iterative SOR with the given number of iterations. Either integrates
+ * a free body with a constant force by semi-implicit Euler; they differ in how exactly the
+ * Plane2D motors hold the locked degrees of freedom, so with locks=projection (no joints)
+ * they give the same. */
 #include <math.h>
 #include <ode/ode.h>
 #include <stdio.h>
@@ -28,6 +34,7 @@
 typedef struct {
     dWorldID world;
     int quick;          /* dWorldQuickStep instead of dWorldStep */
+    int projection;     /* no Plane2D joints: the plane and the locks by projection */
     int n;
     unsigned dofs[MAX_BODIES];
     dBodyID body[MAX_BODIES];
@@ -59,8 +66,11 @@ static void destroy(void *p)
 
 static const hd_backend_option options[] = {
     {"step", HD_OPT_CHOICE, "world", "world|quick", 0, 0,
-     "dWorldStep (direct solver) or dWorldQuickStep (iterative SOR)"},
+     "dWorldStep (direct solver) or dWorldQuickStep (iterative SOR) of the joints (locks=joint)"},
     {"iterations", HD_OPT_INT, "20", NULL, 1, 100000, "dWorldQuickStep's SOR iterations (dWorldSetQuickStepNumIterations)"},
+    {"locks", HD_OPT_CHOICE, "projection", "projection|joint", 0, 0,
+     "projection: free bodies loaded on their free degrees of freedom and put back on the plane after "
+     "each step; joint: Plane2D joints and motors held by ODE's constraint solver"},
 };
 
 static const char *setting(const hd_backend_setting *set, int n_set, const char *name, const char *def)
@@ -91,6 +101,7 @@ static void *create_with(const hd_body_desc *d, int n, const hd_backend_setting 
     }
     e->world = dWorldCreate();
     e->quick = !strcmp(setting(set, n_set, "step", "world"), "quick");
+    e->projection = strcmp(setting(set, n_set, "locks", "projection"), "joint") != 0;
     dWorldSetQuickStepNumIterations(e->world, atoi(setting(set, n_set, "iterations", "20")));
     dWorldSetGravity(e->world, 0, 0, 0);
     dWorldSetAutoDisableFlag(e->world, 0);
@@ -105,6 +116,7 @@ static void *create_with(const hd_body_desc *d, int n, const hd_backend_setting 
         e->body[i] = dBodyCreate(e->world);
         set_mass_props(e->body[i], d[i].mass, d[i].inertia);
         dBodySetPosition(e->body[i], 0, 0, 0);
+        if (e->projection) continue;
         e->plane[i] = dJointCreatePlane2D(e->world, 0);
         dJointAttach(e->plane[i], e->body[i], 0);
         /* a motor at zero speed with unbounded force holds a degree of freedom still */
@@ -160,8 +172,11 @@ static void restore_state(void *p, const void *buf)
     const double *s = buf;
     for (int i = 0; i < e->n; i++, s += BODY_REALS) {
         dQuaternion q = {s[3], s[4], s[5], s[6]};
+        const dReal *now = dBodyGetQuaternion(e->body[i]);
         dBodySetPosition(e->body[i], s[0], s[1], s[2]);
-        dBodySetQuaternion(e->body[i], q);
+        /* setting a quaternion normalises it and rebuilds the rotation matrix: only when it
+         * changed (the conveyances never rotate) */
+        if (memcmp(now, q, sizeof q)) dBodySetQuaternion(e->body[i], q);
         dBodySetLinearVel(e->body[i], s[7], s[8], s[9]);
         dBodySetAngularVel(e->body[i], s[10], s[11], s[12]);
     }
@@ -178,12 +193,15 @@ static void project(engine *e)
         const dReal *x = dBodyGetPosition(b), *q = dBodyGetQuaternion(b);
         const dReal *v = dBodyGetLinearVel(b), *w = dBodyGetAngularVel(b);
         unsigned f = e->dofs[i];
-        double rot = (f & HD_DOF_ROT) ? 2 * atan2(q[3], q[0]) : 0;
-        dQuaternion qn = {cos(0.5 * rot), 0, 0, sin(0.5 * rot)};
+        /* a rotation about the plane's normal alone is left as it is (no renormalisation) */
+        if (q[1] != 0 || q[2] != 0 || (!(f & HD_DOF_ROT) && (q[3] != 0 || q[0] != 1))) {
+            double rot = (f & HD_DOF_ROT) ? 2 * atan2(q[3], q[0]) : 0;
+            dQuaternion qn = {cos(0.5 * rot), 0, 0, sin(0.5 * rot)};
+            dBodySetQuaternion(b, qn);
+        }
         double px = (f & HD_DOF_X) ? x[0] : 0, pz = (f & HD_DOF_Z) ? x[1] : 0;
         double vx = (f & HD_DOF_X) ? v[0] : 0, vz = (f & HD_DOF_Z) ? v[1] : 0, wr = (f & HD_DOF_ROT) ? w[2] : 0;
         dBodySetPosition(b, px, pz, 0);
-        dBodySetQuaternion(b, qn);
         dBodySetLinearVel(b, vx, vz, 0);
         dBodySetAngularVel(b, 0, 0, wr);
     }
@@ -200,15 +218,17 @@ static int step(void *p, double h, const double *loads, char *err, int errlen)
     double saved[MAX_BODIES * BODY_REALS];
     save_state(e, saved);
     for (int i = 0; i < e->n; i++) {
-        dBodyAddForce(e->body[i], loads[3 * i], loads[3 * i + 1], 0);
-        dBodyAddTorque(e->body[i], 0, 0, loads[3 * i + 2]);
+        /* without the joints a locked degree of freedom takes no load */
+        unsigned f = e->projection ? e->dofs[i] : HD_DOF_X | HD_DOF_Z | HD_DOF_ROT;
+        dBodyAddForce(e->body[i], f & HD_DOF_X ? loads[3 * i] : 0, f & HD_DOF_Z ? loads[3 * i + 1] : 0, 0);
+        dBodyAddTorque(e->body[i], 0, 0, f & HD_DOF_ROT ? loads[3 * i + 2] : 0);
     }
     if (!(e->quick ? dWorldQuickStep(e->world, h) : dWorldStep(e->world, h))) {
         restore_state(e, saved);
         snprintf(err, (size_t)errlen, "%s failed (out of memory)", e->quick ? "dWorldQuickStep" : "dWorldStep");
         return -1;
     }
-    if (e->quick) project(e);
+    if (e->quick || e->projection) project(e);
     double now[MAX_BODIES * BODY_REALS];
     save_state(e, now);
     for (int k = 0; k < e->n * BODY_REALS; k++)

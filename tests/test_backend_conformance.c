@@ -60,8 +60,9 @@ static void engines(void)
     must_pass("native-cosim");
 #ifdef HD_HAVE_ODE
     must_pass("ode");
-    must_pass("ode:step=quick");
-    must_pass("ode:step=quick,iterations=200");
+    must_pass("ode:locks=joint");
+    must_pass("ode:locks=joint,step=quick");
+    must_pass("ode:locks=joint,step=quick,iterations=200");
 #endif
 #ifdef HD_HAVE_BULLET
     must_pass("bullet");

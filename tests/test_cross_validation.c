@@ -77,7 +77,7 @@ int main(void)
     row("native h = 0.25 ms", &fine, &ref, e);
     const char *names[] = {"native-cosim",
 #ifdef HD_HAVE_ODE
-                           "ode", "ode:step=quick",
+                           "ode", "ode:locks=joint", "ode:locks=joint,step=quick",
 #endif
 #ifdef HD_HAVE_BULLET
                            "bullet",

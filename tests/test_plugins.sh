@@ -94,7 +94,7 @@ check "conformance --backend crash --isolate: exit 1 (got $rc) naming the signal
   '[ $rc -eq 1 ] && grep -q "FAIL  create .*signal 11" "$tmp/out"'
 # issue 12: `hoistdyn conformance` passes for every shipped plugin and option set built here
 "$bin" backends >"$tmp/list" 2>&1
-for spec in native-cosim ode ode:step=quick bullet bullet:solver=nncg bullet-float mujoco:integrator=euler \
+for spec in native-cosim ode ode:locks=joint ode:locks=joint,step=quick bullet bullet:solver=nncg bullet-float mujoco:integrator=euler \
     mujoco:integrator=rk4 mujoco:integrator=implicit; do
   grep -q "^${spec%%:*} .*double\|^${spec%%:*} .*single" "$tmp/list" || continue   # not built
   "$bin" conformance --backend "$spec" >"$tmp/out" 2>&1; rc=$?
