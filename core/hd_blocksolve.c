@@ -26,10 +26,14 @@ hd_status hd_blocksolve_init(hd_blocksolve *bs, const hd_model *m, hd_error *err
             ints += (size_t)b->n;
             if (b->n > nmax) nmax = b->n;
         }
+    int per_block[2 * HD_MAX_SECTIONS] = {0};
     for (int c = 0; c < m->n_con; c++) {
         const hd_constraint *k = &m->con[c];
         bs->con_blk[c] = 2 * k->sec + (k->field == HD_FIELD_U ? 0 : 1);
         dbl += 2 * (size_t)bs->blk[bs->con_blk[c]].n;
+        if (++per_block[bs->con_blk[c]] > HD_ZS_PARTNERS)
+            return hd_error_set(err, HD_ENUMERIC, "the block solver takes at most %d constraints per rope family (%s)",
+                                HD_ZS_PARTNERS, k->name);
     }
     dbl += (size_t)nmax;
     bs->mem = calloc(dbl ? dbl : 1, sizeof(double));
@@ -185,22 +189,24 @@ static void scaled_schur_solve(hd_blocksolve *bs, const double *bscale, const do
         for (int c = 0; c < nc; c++)
             if (bscale[bs->con_blk[c]] != 1.0) bs->zs_set[ns++] = c;
         bs->zs_n = ns;
-        /* D (ns x ns, column-major), then K = I + D Zinv_SS */
-        for (int b = 0; b < ns; b++)
-            for (int a = 0; a < ns; a++) {
-                int i = bs->zs_set[a], j = bs->zs_set[b];
-                double d = 0;
-                if (bs->con_blk[i] == bs->con_blk[j])
-                    d = (bscale[bs->con_blk[i]] - 1) * (bs->Z0[j * nc + i] - bs->Zbody[j * nc + i]);
-                bs->zs_D[b * ns + a] = d;
+        /* D's rows: the constraints of the same block (two per lateral family) */
+        for (int a = 0; a < ns; a++) {
+            int i = bs->zs_set[a], np = 0;
+            for (int e = 0; e < ns && np < HD_ZS_PARTNERS; e++) {
+                int j = bs->zs_set[e];
+                if (bs->con_blk[i] != bs->con_blk[j]) continue;
+                bs->zs_p[a][np] = e;
+                bs->zs_pd[a][np++] = (bscale[bs->con_blk[i]] - 1) * (bs->Z0[j * nc + i] - bs->Zbody[j * nc + i]);
             }
+            bs->zs_pn[a] = np;
+        }
+        /* K = I + D Zinv_SS, column-major */
         for (int b = 0; b < ns; b++) {
             const double *zcol = bs->Zinv + (size_t)bs->zs_set[b] * nc;
-            for (int a = 0; a < ns; a++) bs->Zs[b * ns + a] = a == b ? 1.0 : 0.0;
-            for (int e = 0; e < ns; e++) {
-                double ze = zcol[bs->zs_set[e]];
-                const double *dcol = bs->zs_D + (size_t)e * ns;
-                for (int a = 0; a < ns; a++) bs->Zs[b * ns + a] += dcol[a] * ze; /* D has a few nonzeros */
+            for (int a = 0; a < ns; a++) {
+                double k = a == b ? 1.0 : 0.0;
+                for (int t = 0; t < bs->zs_pn[a]; t++) k += bs->zs_pd[a][t] * zcol[bs->zs_set[bs->zs_p[a][t]]];
+                bs->Zs[b * ns + a] = k;
             }
         }
         bs->zs_valid = hd_lu_factor(ns, bs->Zs, bs->Zs_piv) == 0;
@@ -216,7 +222,7 @@ static void scaled_schur_solve(hd_blocksolve *bs, const double *bscale, const do
     double u[HD_MAX_CONSTRAINTS];
     for (int a = 0; a < ns; a++) {
         double t = 0;
-        for (int e = 0; e < ns; e++) t += bs->zs_D[e * ns + a] * y[bs->zs_set[e]];
+        for (int k = 0; k < bs->zs_pn[a]; k++) t += bs->zs_pd[a][k] * y[bs->zs_set[bs->zs_p[a][k]]];
         u[a] = t;
     }
     hd_lu_solve(ns, bs->Zs, bs->Zs_piv, u);

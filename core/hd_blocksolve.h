@@ -15,6 +15,8 @@
 
 #include "hd_model.h"
 
+#define HD_ZS_PARTNERS 4 /* constraints on one lateral family's ends, at most */
+
 typedef struct {
     int off, n;          /* first global coordinate and size */
     int sec, field;      /* owner: section and family (HD_FIELD_U / HD_FIELD_Y) */
@@ -44,9 +46,12 @@ typedef struct {
     /* Z before its factorisation and its body part alone: a solve with scaled lateral blocks
      * corrects Z^-1 for the scales from them (hd_blocksolve_solve_lateral) */
     double Z0[HD_MAX_CONSTRAINTS * HD_MAX_CONSTRAINTS], Zbody[HD_MAX_CONSTRAINTS * HD_MAX_CONSTRAINTS];
-    double Zs[HD_MAX_CONSTRAINTS * HD_MAX_CONSTRAINTS];   /* I + D Zinv_SS, factored, for the */
-    double zs_D[HD_MAX_CONSTRAINTS * HD_MAX_CONSTRAINTS]; /* scales zs_scale (scaled_schur_solve) */
+    /* scaled_schur_solve: I + D Zinv_SS factored for the scales zs_scale; the constraints S
+     * of the scaled blocks, and D's nonzeros by row (the constraints of the same block) */
+    double Zs[HD_MAX_CONSTRAINTS * HD_MAX_CONSTRAINTS];
     int Zs_piv[HD_MAX_CONSTRAINTS], zs_valid, zs_n, zs_set[HD_MAX_CONSTRAINTS];
+    int zs_pn[HD_MAX_CONSTRAINTS], zs_p[HD_MAX_CONSTRAINTS][HD_ZS_PARTNERS];
+    double zs_pd[HD_MAX_CONSTRAINTS][HD_ZS_PARTNERS];
     double zs_scale[2 * HD_MAX_SECTIONS];
     int Zpiv[HD_MAX_CONSTRAINTS];
     double y[HD_MAX_CONSTRAINTS], z[HD_MAX_CONSTRAINTS];
