@@ -172,9 +172,10 @@ static void predict(hd_integrator *it, double h)
     /* distinct arrays of one allocation: restrict lets the loop vectorise */
     const double *restrict q = it->q, *restrict qd = it->qd, *restrict qdd = it->qdd, *restrict acc = it->acc;
     double *restrict q1 = it->q1, *restrict qd1 = it->qd1, *restrict qdd1 = it->qdd1;
+    double inv = 1 / (1 - am);
     for (int i = 0; i < nq; i++) {
         qdd1[i] = qdd[i];
-        double a1 = (qdd[i] - am * acc[i]) / (1 - am);
+        double a1 = (qdd[i] - am * acc[i]) * inv;
         q1[i] = q[i] + h * qd[i] + h * h * ((0.5 - be) * acc[i] + be * a1);
         qd1[i] = qd[i] + h * ((1 - ga) * acc[i] + ga * a1);
     }

@@ -171,7 +171,15 @@ void hd_arrow_mv_add(int n, int p, const double *restrict col, const double *res
         double xj = c * x[j];
         for (int i = 0; i < n; i++) y[i] += a[i] * xj;
     }
-    for (int i = 0; i < p; i++) y[i] += c * hd_dot(n - p, row + (long)i * n + p, x + p);
+    if (p == 2) {
+        /* the end-slope functions' two rows in one pass (the uniform sines' usual case) */
+        const double *r0 = row + p, *r1 = row + n + p, *xp = x + p;
+        double s0 = 0, s1 = 0;
+        for (int k = 0; k < n - p; k++) s0 += r0[k] * xp[k], s1 += r1[k] * xp[k];
+        y[0] += c * s0, y[1] += c * s1;
+    } else {
+        for (int i = 0; i < p; i++) y[i] += c * hd_dot(n - p, row + (long)i * n + p, x + p);
+    }
     for (int k = p; k < n; k++) y[k] += c * diag[k] * x[k];
 }
 

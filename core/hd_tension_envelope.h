@@ -20,6 +20,7 @@ typedef struct {
     double *when;        /* 4 x points: time of it [s] (the first sample with that value) */
     double *slope_u[4];  /* per slot: points x nu slopes d phi / d xi at the grid points */
     double *slope_y[4];  /* per slot: points x ny */
+    double *ux, *yx;     /* points each: the slopes of one update */
     double *mem;
 } hd_tension_envelope;
 
