@@ -294,12 +294,14 @@ static double apply_update(hd_integrator *it, double gp, double bp, double s)
 
 /* One step by structured modified Newton (hd_blocksolve.h): the iteration matrix without the
  * coupling tangent, factored block by block and kept while a section's length drifts less
- * than drift_tol. The lateral families that are mass-dominated at the step
- * (one_correction_lateral) take one correction, with their blocks' mass part brought to the
- * present length; the second correction is then computed for the rest only, which saves a
- * fifth of the default trip's CPU time and moves C1_Y from a tightly converged run by 3.3e-4
- * instead of 1.9e-4 (L2), a thirtieth of the step's own error (docs/model.md).
- * The test is on the update, as in implicit ODE codes: with the contraction rate theta = |dq_k| / |dq_k-1|, the error left after the update dq_k is about
+ * than drift_tol. The lateral families whose block is barely stale at the step
+ * (one_correction_lateral: 92 % of them in the default trip) take one correction, with their
+ * blocks' inverse brought to the present length for the right-hand side and the constraint
+ * forces alike; the second correction is then computed for the rest only. C1_Y's distance
+ * from a tightly converged run is 1.6e-4 (L2), a sixtieth of the step's own error
+ * (docs/model.md, tests/test_single_correction.c).
+ * The test is on the update, as in implicit ODE codes: with the contraction rate
+ * theta = |dq_k| / |dq_k-1|, the error left after the update dq_k is about
  * theta / (1 - theta) |dq_k|, and the step is accepted once that is below newton_tol times
  * the step's first correction |dq_0| (the predictor's error, the size of the step's local
  * truncation error): the iteration then adds at most that fraction to the step's own
