@@ -1,6 +1,10 @@
 #include "fixtures.h"
 
+#include <math.h>
+#include <stdlib.h>
 #include <string.h>
+
+#include "hd_run.h"
 
 static void hanging_kinematics(const void *ctx, double t, hd_frame *fr)
 {
@@ -48,4 +52,31 @@ double fx_time_at_l1(const hd_hoist *h, double l1)
         else b = m;
     }
     return 0.5 * (a + b);
+}
+
+hd_status fx_trip_channels(const char *set, double t_end, int n_ch, const char *const *names, double **ch,
+                           int *n, hd_integrator_stats *stats, hd_error *err)
+{
+    hd_scenario sc;
+    hd_scenario_default(&sc);
+    hd_status st = set ? hd_scenario_set(&sc, set, err) : HD_OK;
+    hd_hoist *h = malloc(sizeof *h);
+    if (!h) return hd_error_set(err, HD_ESYSTEM, "out of memory");
+    hd_run_result r;
+    if (st == HD_OK && (st = hd_hoist_build(h, &sc, 1, err)) == HD_OK) {
+        st = t_end > 0 ? hd_run_trip_until(h, 0, t_end, NULL, NULL, &r, err) : hd_run_trip(h, 0, NULL, NULL, &r, err);
+        if (st == HD_OK) {
+            *n = r.n_samples;
+            for (int c = 0; c < n_ch; c++) {
+                int col = hd_observe_find(&r.ch, names[c]);
+                ch[c] = malloc((size_t)*n * sizeof(double));
+                for (int i = 0; ch[c] && i < *n; i++) ch[c][i] = col >= 0 ? r.series[(size_t)i * r.ch.n + col] : NAN;
+            }
+            if (stats) *stats = r.stats;
+            hd_run_result_free(&r);
+        }
+        hd_hoist_free(h);
+    }
+    free(h);
+    return st;
 }

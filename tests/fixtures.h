@@ -4,6 +4,7 @@
 #define FIXTURES_H
 
 #include "hd_hoist.h"
+#include "hd_integrator.h"
 #include "hd_model.h"
 
 /* One lifting section of length l hanging from a fixed top (u = y = 0 at xi = 0), with a
@@ -23,5 +24,11 @@ void fx_undamped_scenario(hd_scenario *sc);
 
 /* The time at which the left lifting rope is l1 long (s(t) = l1_initial - l1 is monotone). */
 double fx_time_at_l1(const hd_hoist *h, double l1);
+
+/* The default trip with one scenario setting (NULL: none) to t_end (<= 0: the whole trip):
+ * its n_ch named channels as malloc'ed series in ch[0..n_ch-1] (*n samples each, the caller
+ * frees them) and its solver counters in *stats (NULL: not wanted). */
+hd_status fx_trip_channels(const char *set, double t_end, int n_ch, const char *const *names, double **ch,
+                           int *n, hd_integrator_stats *stats, hd_error *err);
 
 #endif

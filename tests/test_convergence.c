@@ -11,7 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "hd_run.h"
+#include "fixtures.h"
 #include "test_util.h"
 
 #define T_END 30.0
@@ -23,32 +23,12 @@ typedef struct {
 
 static int run(const char *set, trace *tr)
 {
-    hd_scenario sc;
-    hd_scenario_default(&sc);
+    static const char *const names[3] = {"C1_Y", "C2_Y", "C1_U_dyn"};
+    double *ch[3];
     hd_error err;
-    if (set && hd_scenario_set(&sc, set, &err) != HD_OK) return printf("FAIL: %s\n", err.msg), 1;
-    static hd_hoist h;
-    hd_run_result r;
-    if (hd_hoist_build(&h, &sc, 1, &err) != HD_OK || hd_run_trip_until(&h, 0, T_END, NULL, NULL, &r, &err) != HD_OK)
-        return printf("FAIL: %s\n", err.msg), 1;
-    tr->n = r.n_samples;
-    double **dst[3] = {&tr->c1y, &tr->c2y, &tr->c1u};
-    const char *names[3] = {"C1_Y", "C2_Y", "C1_U_dyn"};
-    for (int c = 0; c < 3; c++) {
-        *dst[c] = malloc((size_t)tr->n * sizeof(double));
-        int col = hd_observe_find(&r.ch, names[c]);
-        for (int i = 0; i < tr->n; i++) (*dst[c])[i] = r.series[(size_t)i * r.ch.n + col];
-    }
-    hd_run_result_free(&r);
-    hd_hoist_free(&h);
+    if (fx_trip_channels(set, T_END, 3, names, ch, &tr->n, NULL, &err) != HD_OK) return printf("FAIL: %s\n", err.msg), 1;
+    tr->c1y = ch[0], tr->c2y = ch[1], tr->c1u = ch[2];
     return 0;
-}
-
-static double rel_l2(const double *a, const double *b, int n)
-{
-    double e = 0, s = 0;
-    for (int i = 0; i < n; i++) e += (a[i] - b[i]) * (a[i] - b[i]), s += b[i] * b[i];
-    return sqrt(e / s);
 }
 
 static double max_rel(const double *a, const double *b, int n)
@@ -65,16 +45,16 @@ int main(void)
         run("numerics.lateral_basis=uniform", &uni))
         return 1;
     int n = def.n;
-    double e2 = rel_l2(def.c2y, fine.c2y, n), e1 = rel_l2(def.c1y, fine.c1y, n);
-    double m2 = max_rel(def.c2y, fine.c2y, n), eu = rel_l2(def.c1u, fine.c1u, n);
+    double e2 = tu_rel_l2(def.c2y, fine.c2y, n), e1 = tu_rel_l2(def.c1y, fine.c1y, n);
+    double m2 = max_rel(def.c2y, fine.c2y, n), eu = tu_rel_l2(def.c1u, fine.c1u, n);
     /* measured: 0.0041 %, 0.158 %, 0.0045 %, 8.5e-8 */
     CHECK(e2 < 5.5e-5, "C2_Y at the default resolution against twice it, first %.0f s: L2 %.4f %% (< 0.0055 %%)", T_END, 100 * e2);
     CHECK(e1 < 2e-3, "C1_Y: L2 %.4f %% (< 0.2 %%)", 100 * e1);
     CHECK(m2 < 6e-5, "max |C2_Y|: %.4f %% (< 0.006 %%)", 100 * m2);
     CHECK(eu < 2e-7, "C1_U_dyn: L2 %.2e (< 2e-7)", eu);
-    double o2 = rel_l2(old.c2y, fine.c2y, n);
+    double o2 = tu_rel_l2(old.c2y, fine.c2y, n);
     CHECK(o2 > 20 * e2 && o2 > 5e-3, "the old default N_y = 8 is not converged there: C2_Y L2 %.2f %%", 100 * o2);
-    double u2 = rel_l2(uni.c2y, fine.c2y, n), u1 = rel_l2(uni.c1y, fine.c1y, n);
+    double u2 = tu_rel_l2(uni.c2y, fine.c2y, n), u1 = tu_rel_l2(uni.c1y, fine.c1y, n);
     CHECK(u2 > 3 * e2 || u1 > 3 * e1, "uniform sines with as many functions are not: C2_Y L2 %.4f %%, C1_Y %.4f %%", 100 * u2, 100 * u1);
     trace *all[4] = {&def, &fine, &old, &uni};
     for (int k = 0; k < 4; k++) free(all[k]->c1y), free(all[k]->c2y), free(all[k]->c1u);

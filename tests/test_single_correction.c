@@ -12,50 +12,27 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "hd_run.h"
+#include "fixtures.h"
 #include "test_util.h"
 
 #define N_CH 4
 
-static const char *names[N_CH] = {"C1_Y", "C2_Y", "C1_U_dyn", "P_U_dyn"};
-
-static int run(const char *set, double **ch, int *n, double *single)
-{
-    hd_scenario sc;
-    hd_scenario_default(&sc);
-    hd_error err;
-    if (set && hd_scenario_set(&sc, set, &err) != HD_OK) return printf("FAIL: %s\n", err.msg), 1;
-    static hd_hoist h;
-    hd_run_result r;
-    if (hd_hoist_build(&h, &sc, 1, &err) != HD_OK || hd_run_trip(&h, 0, NULL, NULL, &r, &err) != HD_OK)
-        return printf("FAIL: %s\n", err.msg), 1;
-    *n = r.n_samples;
-    for (int c = 0; c < N_CH; c++) {
-        ch[c] = malloc((size_t)*n * sizeof(double));
-        int col = hd_observe_find(&r.ch, names[c]);
-        for (int i = 0; i < *n; i++) ch[c][i] = r.series[(size_t)i * r.ch.n + col];
-    }
-    *single = (double)r.stats.single_corrections / (double)r.stats.lateral_families;
-    hd_run_result_free(&r);
-    hd_hoist_free(&h);
-    return 0;
-}
-
-static double rel_l2(const double *a, const double *b, int n)
-{
-    double e = 0, s = 0;
-    for (int i = 0; i < n; i++) e += (a[i] - b[i]) * (a[i] - b[i]), s += b[i] * b[i];
-    return sqrt(e / s);
-}
+static const char *const names[N_CH] = {"C1_Y", "C2_Y", "C1_U_dyn", "P_U_dyn"};
 
 int main(void)
 {
-    double *def[N_CH], *tight[N_CH], share_def, share_tight;
+    double *def[N_CH], *tight[N_CH];
     int n, n2;
-    if (run(NULL, def, &n, &share_def) || run("numerics.newton_tol=1e-6", tight, &n2, &share_tight)) return 1;
+    hd_integrator_stats sd, stt;
+    hd_error err;
+    if (fx_trip_channels(NULL, 0, N_CH, names, def, &n, &sd, &err) != HD_OK ||
+        fx_trip_channels("numerics.newton_tol=1e-6", 0, N_CH, names, tight, &n2, &stt, &err) != HD_OK)
+        return printf("FAIL: %s\n", err.msg), 1;
     if (n2 < n) n = n2;
+    double share_def = (double)sd.single_corrections / (double)sd.lateral_families;
+    double share_tight = (double)stt.single_corrections / (double)stt.lateral_families;
     double e[N_CH];
-    for (int c = 0; c < N_CH; c++) e[c] = rel_l2(def[c], tight[c], n);
+    for (int c = 0; c < N_CH; c++) e[c] = tu_rel_l2(def[c], tight[c], n);
     printf("distance from newton_tol = 1e-6 over the trip: C1_Y %.2e, C2_Y %.2e, C1_U_dyn %.2e, P_U_dyn %.2e; "
            "single corrections %.1f %% of the lateral families (tight: %.1f %%)\n",
            e[0], e[1], e[2], e[3], 100 * share_def, 100 * share_tight);

@@ -35,4 +35,12 @@ static inline int tu_finish(void)
 
 static inline double tu_rel(double a, double b) { return fabs(a - b) / fabs(b); }
 
+/* ||a - b||_2 / ||b||_2 over n samples */
+static inline double tu_rel_l2(const double *a, const double *b, int n)
+{
+    double e = 0, s = 0;
+    for (int i = 0; i < n; i++) e += (a[i] - b[i]) * (a[i] - b[i]), s += b[i] * b[i];
+    return sqrt(e / s);
+}
+
 #endif
