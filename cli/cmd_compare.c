@@ -28,7 +28,7 @@ static void usage(FILE *f)
             "compares each with the native monolithic run at a fine step.\n\n"
             "  -b, --backends LIST    comma-separated backend specs, each NAME or NAME:key=value,...\n"
             "                         (a key=value after a comma continues the spec before it), e.g.\n"
-            "                         native,ode:step=quick,iterations=50,mujoco:integrator=rk4\n"
+            "                         native,ode:locks=joint,step=quick,iterations=50,mujoco:integrator=rk4\n"
             "                         (default: every backend that loads; with --work-precision also\n"
             "                         every value of each engine's choice options)\n"
             "      --work-precision   the accuracy-versus-cost report: per backend and step the worst\n"
