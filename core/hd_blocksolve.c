@@ -30,7 +30,7 @@ hd_status hd_blocksolve_init(hd_blocksolve *bs, const hd_model *m, hd_error *err
     for (int c = 0; c < m->n_con; c++) {
         const hd_constraint *k = &m->con[c];
         bs->con_blk[c] = 2 * k->sec + (k->field == HD_FIELD_U ? 0 : 1);
-        dbl += 2 * (size_t)bs->blk[bs->con_blk[c]].n;
+        dbl += (size_t)bs->blk[bs->con_blk[c]].n;
         if (++per_block[bs->con_blk[c]] > HD_ZS_PARTNERS)
             return hd_error_set(err, HD_ENUMERIC, "the block solver takes at most %d constraints per rope family (%s)",
                                 HD_ZS_PARTNERS, k->name);
@@ -54,24 +54,13 @@ hd_status hd_blocksolve_init(hd_blocksolve *bs, const hd_model *m, hd_error *err
     }
     for (int c = 0; c < m->n_con; c++) {
         const hd_block *b = &bs->blk[bs->con_blk[c]];
-        bs->g_row[c] = p, p += b->n;
         bs->w_col[c] = p, p += b->n;
-        /* the constraint's G row restricted to its block (the basis values at the end), and
-         * its body terms; the solve relies on there being no others */
-        int first_body = m->n_q - m->n_body;
-        for (int t = m->con_start[c]; t < m->con_start[c + 1]; t++) {
-            int dof = m->con_dof[t], d = dof - b->off;
-            if (d >= 0 && d < b->n) {
-                bs->g_row[c][d] += m->con_coef[t];
-            } else if (dof >= first_body && bs->con_nb[c] < 2) {
-                int k = bs->con_nb[c]++;
-                bs->con_bdof[c][k] = dof;
-                bs->con_bcoef[c][k] = m->con_coef[t];
-            } else {
-                hd_blocksolve_free(bs);
-                return hd_error_set(err, HD_ENUMERIC, "the block solver cannot take constraint %s: a term outside its block and the bodies",
-                                    m->con[c].name);
-            }
+        /* the solve takes constraint c's row on its family's block (the model's dense row) and
+         * its body terms; there are no others (hd_model.h) */
+        if (m->con_base[c] != b->off || m->con_len[c] != b->n) {
+            hd_blocksolve_free(bs);
+            return hd_error_set(err, HD_ENUMERIC, "the block solver cannot take constraint %s: its row is not on its family",
+                                m->con[c].name);
         }
     }
     return HD_OK;
@@ -82,18 +71,6 @@ void hd_blocksolve_free(hd_blocksolve *bs)
     free(bs->mem);
     free(bs->imem);
     memset(bs, 0, sizeof *bs);
-}
-
-/* The body terms of constraint c: how many, their body indices and coefficients. */
-static int body_terms(const hd_model *m, int c, int *body, double *coef)
-{
-    int k = 0, first_body = m->n_q - m->n_body;
-    for (int t = m->con_start[c]; t < m->con_start[c + 1]; t++)
-        if (m->con_dof[t] >= first_body) {
-            body[k] = m->con_dof[t] - first_body;
-            coef[k++] = m->con_coef[t];
-        }
-    return k;
 }
 
 hd_status hd_blocksolve_factor(hd_blocksolve *bs, const hd_frame *fr, double cm, double cc,
@@ -134,28 +111,24 @@ hd_status hd_blocksolve_factor(hd_blocksolve *bs, const hd_frame *fr, double cm,
         const hd_block *b = &bs->blk[bs->con_blk[c]];
         if (!(sections >> b->sec & 1u)) continue;
         memset(bs->w_col[c], 0, (size_t)b->n * sizeof(double));
-        hd_gemv_add(b->n, b->n, b->inv, bs->g_row[c], bs->w_col[c]);
+        hd_gemv_add(b->n, b->n, b->inv, m->con_row[c], bs->w_col[c]);
     }
+    int first_body = m->n_q - m->n_body;
+    for (int c = 0; c < nc; c++)
+        for (int k = 0; k < m->con_nb[c]; k++)
+            bs->con_bcoef_d[c][k] = m->con_bcoef[c][k] / bs->body_d[m->con_bdof[c][k] - first_body];
     /* Z = G A^-1 G^T, column-major */
-    for (int j = 0; j < nc; j++) {
-        int bj[2];
-        double cj[2];
-        int nj = body_terms(m, j, bj, cj);
+    for (int j = 0; j < nc; j++)
         for (int i = 0; i < nc; i++) {
-            double z = 0;
+            double z = 0, zb = 0;
             if (bs->con_blk[i] == bs->con_blk[j])
-                z = hd_dot(bs->blk[bs->con_blk[i]].n, bs->g_row[i], bs->w_col[j]);
-            int bi[2];
-            double ci[2];
-            int ni = body_terms(m, i, bi, ci);
-            double zb = 0;
-            for (int p = 0; p < ni; p++)
-                for (int q = 0; q < nj; q++)
-                    if (bi[p] == bj[q]) zb += ci[p] * cj[q] / bs->body_d[bi[p]];
-            bs->Z[j * nc + i] = bs->Z0[j * nc + i] = z + zb;
-            bs->Zbody[j * nc + i] = zb;
+                z = hd_dot(bs->blk[bs->con_blk[i]].n, m->con_row[i], bs->w_col[j]);
+            for (int p = 0; p < m->con_nb[i]; p++)
+                for (int q = 0; q < m->con_nb[j]; q++)
+                    if (m->con_bdof[i][p] == m->con_bdof[j][q]) zb += m->con_bcoef[i][p] * bs->con_bcoef_d[j][q];
+            bs->Z[j * nc + i] = z + zb;
+            bs->Zblk[j * nc + i] = z;
         }
-    }
     if (nc > 0 && hd_lu_factor(nc, bs->Z, bs->Zpiv))
         return hd_error_set(err, HD_ENUMERIC, "the constraints are dependent (Schur complement singular)");
     for (int j = 0; j < nc; j++) {
@@ -164,10 +137,6 @@ hd_status hd_blocksolve_factor(hd_blocksolve *bs, const hd_frame *fr, double cm,
         col[j] = 1.0;
         hd_lu_solve(nc, bs->Z, bs->Zpiv, col);
     }
-    int first_body = m->n_q - m->n_body;
-    for (int c = 0; c < nc; c++)
-        for (int k = 0; k < bs->con_nb[c]; k++)
-            bs->con_bcoef_d[c][k] = bs->con_bcoef[c][k] / bs->body_d[bs->con_bdof[c][k] - first_body];
     bs->zs_valid = 0;
     bs->n_factor++;
     return HD_OK;
@@ -196,7 +165,7 @@ static void scaled_schur_solve(hd_blocksolve *bs, const double *bscale, const do
                 int j = bs->zs_set[e];
                 if (bs->con_blk[i] != bs->con_blk[j]) continue;
                 bs->zs_p[a][np] = e;
-                bs->zs_pd[a][np++] = (bscale[bs->con_blk[i]] - 1) * (bs->Z0[j * nc + i] - bs->Zbody[j * nc + i]);
+                bs->zs_pd[a][np++] = (bscale[bs->con_blk[i]] - 1) * bs->Zblk[j * nc + i];
             }
             bs->zs_pn[a] = np;
         }
@@ -232,6 +201,21 @@ static void scaled_schur_solve(hd_blocksolve *bs, const double *bscale, const do
     }
 }
 
+/* x = x0 - W y (W of a block scaled by its bscale; NULL: 1) and the multipliers y into b. */
+static void back_substitute(const hd_blocksolve *bs, double *b, const double *y, const double *bscale)
+{
+    const hd_model *m = bs->m;
+    int nq = m->n_q;
+    for (int c = 0; c < m->n_con; c++) {
+        const hd_block *bl = &bs->blk[bs->con_blk[c]];
+        double yc = y[c], yw = bscale ? yc * bscale[bs->con_blk[c]] : yc, *restrict x = b + bl->off;
+        const double *restrict w = bs->w_col[c];
+        for (int i = 0; i < bl->n; i++) x[i] -= w[i] * yw;
+        for (int k = 0; k < m->con_nb[c]; k++) b[m->con_bdof[c][k]] -= bs->con_bcoef_d[c][k] * yc;
+        b[nq + c] = yc;
+    }
+}
+
 void hd_blocksolve_solve(hd_blocksolve *bs, double *b)
 {
     hd_blocksolve_solve_lateral(bs, b, 0u, NULL);
@@ -246,14 +230,7 @@ void hd_blocksolve_solve_constraints(hd_blocksolve *bs, double *b)
     for (int c = 0; c < nc; c++) z[c] = -b[nq + c], y[c] = 0.0;
     hd_gemv_add(nc, nc, bs->Zinv, z, y);
     memset(b, 0, (size_t)nq * sizeof(double));
-    for (int c = 0; c < nc; c++) {
-        const hd_block *bl = &bs->blk[bs->con_blk[c]];
-        double yc = y[c], *restrict x = b + bl->off;
-        const double *restrict w = bs->w_col[c];
-        for (int i = 0; i < bl->n; i++) x[i] -= w[i] * yc;
-        for (int k = 0; k < bs->con_nb[c]; k++) b[bs->con_bdof[c][k]] -= bs->con_bcoef_d[c][k] * yc;
-        b[nq + c] = yc;
-    }
+    back_substitute(bs, b, y, NULL);
 }
 
 void hd_blocksolve_solve_lateral(hd_blocksolve *bs, double *b, unsigned zero_lateral,
@@ -275,16 +252,16 @@ void hd_blocksolve_solve_lateral(hd_blocksolve *bs, double *b, unsigned zero_lat
         memcpy(bs->tmp, x, (size_t)bl->n * sizeof(double));
         memset(x, 0, (size_t)bl->n * sizeof(double));
         hd_gemv_add(bl->n, bl->n, bl->inv, bs->tmp, x);
-        if (bl->field == HD_FIELD_Y && lateral_scale && lateral_scale[bl->sec] != 1.0)
-            for (int i = 0; i < bl->n; i++) x[i] *= lateral_scale[bl->sec];
+        if (bscale[k] != 1.0)
+            for (int i = 0; i < bl->n; i++) x[i] *= bscale[k];
     }
     for (int k = 0; k < m->n_body; k++) b[hd_model_body_dof(m, k)] /= bs->body_d[k];
     /* z = G x0 - c */
     double *y = bs->y, *z = bs->z;
     for (int c = 0; c < nc; c++) {
         const hd_block *bl = &bs->blk[bs->con_blk[c]];
-        double v = hd_dot(bl->n, bs->g_row[c], b + bl->off) - b[nq + c];
-        for (int k = 0; k < bs->con_nb[c]; k++) v += bs->con_bcoef[c][k] * b[bs->con_bdof[c][k]];
+        double v = hd_dot(bl->n, m->con_row[c], b + bl->off) - b[nq + c];
+        for (int k = 0; k < m->con_nb[c]; k++) v += m->con_bcoef[c][k] * b[m->con_bdof[c][k]];
         z[c] = v;
         y[c] = 0.0;
     }
@@ -298,13 +275,5 @@ void hd_blocksolve_solve_lateral(hd_blocksolve *bs, double *b, unsigned zero_lat
          * the single corrections added to C1_Y's iteration error). */
         scaled_schur_solve(bs, bscale, z, y);
     }
-    /* x = x0 - W y */
-    for (int c = 0; c < nc; c++) {
-        const hd_block *bl = &bs->blk[bs->con_blk[c]];
-        double yc = y[c], yw = yc * bscale[bs->con_blk[c]], *restrict x = b + bl->off;
-        const double *restrict w = bs->w_col[c];
-        for (int i = 0; i < bl->n; i++) x[i] -= w[i] * yw;
-        for (int k = 0; k < bs->con_nb[c]; k++) b[bs->con_bdof[c][k]] -= bs->con_bcoef_d[c][k] * yc;
-        b[nq + c] = yc;
-    }
+    back_substitute(bs, b, y, scaled ? bscale : NULL);
 }

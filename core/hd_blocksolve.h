@@ -33,19 +33,19 @@ typedef struct {
     int n_blocks;
     hd_block blk[2 * HD_MAX_SECTIONS];
     double body_d[HD_MAX_BODIES];     /* scalar body blocks */
-    /* constraint c: its block, its G row on that block (dense) and W = A^-1 G^T */
+    /* constraint c (its G row: the model's con_row and body terms): its block,
+     * W = A^-1 G^T on it, and its body coefficients over the bodies' blocks (renewed with the
+     * factors) */
     int con_blk[HD_MAX_CONSTRAINTS];
-    double *g_row[HD_MAX_CONSTRAINTS], *w_col[HD_MAX_CONSTRAINTS];
-    /* and its terms on body coordinates: count, coordinate, coefficient, coefficient over
-     * the body's block (renewed with the factors) */
-    int con_nb[HD_MAX_CONSTRAINTS], con_bdof[HD_MAX_CONSTRAINTS][2];
-    double con_bcoef[HD_MAX_CONSTRAINTS][2], con_bcoef_d[HD_MAX_CONSTRAINTS][2];
+    double *w_col[HD_MAX_CONSTRAINTS];
+    double con_bcoef_d[HD_MAX_CONSTRAINTS][2];
     double Z[HD_MAX_CONSTRAINTS * HD_MAX_CONSTRAINTS];
     double Zinv[HD_MAX_CONSTRAINTS * HD_MAX_CONSTRAINTS]; /* column-major: y = Zinv z is one
                                                             * small matrix-vector product */
-    /* Z before its factorisation and its body part alone: a solve with scaled lateral blocks
-     * corrects Z^-1 for the scales from them (hd_blocksolve_solve_lateral) */
-    double Z0[HD_MAX_CONSTRAINTS * HD_MAX_CONSTRAINTS], Zbody[HD_MAX_CONSTRAINTS * HD_MAX_CONSTRAINTS];
+    /* Z's part through the blocks, G_b inv_b G_b^T (0 between constraints of different
+     * blocks): a solve with scaled lateral blocks corrects Z^-1 for the scales from it
+     * (hd_blocksolve_solve_lateral) */
+    double Zblk[HD_MAX_CONSTRAINTS * HD_MAX_CONSTRAINTS];
     /* scaled_schur_solve: I + D Zinv_SS factored for the scales zs_scale; the constraints S
      * of the scaled blocks, and D's nonzeros by row (the constraints of the same block) */
     double Zs[HD_MAX_CONSTRAINTS * HD_MAX_CONSTRAINTS];

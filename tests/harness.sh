@@ -32,7 +32,7 @@ finish() {
 first_err() { head -n 1 "$tmp/err.txt"; }
 
 # refused DESCRIPTION NEEDLE PATH ARGS...: hoistdyn ARGS... must exit 2, name NEEDLE on stderr
-# and leave PATH (the output the arguments name) uncreated
+# and leave PATH (the output the arguments name; "" when there is none to check) uncreated
 refused() {
     local what=$1 needle=$2 path=$3
     shift 3
@@ -40,13 +40,13 @@ refused() {
     local why=""
     [ $rc -eq 2 ] || why="exit $rc, expected 2"
     grep -qF -- "$needle" err.txt || why="${why:+$why; }stderr does not mention '$needle'"
-    [ -e "$path" ] && why="${why:+$why; }$(basename "$path") created"
+    [ -n "$path" ] && [ -e "$path" ] && why="${why:+$why; }$(basename "$path") created"
     if [ -z "$why" ]; then
         ok "bad input: $what -> $(first_err)"
     else
         fail "bad input: $what: $why; stderr '$(first_err)'"
     fi
-    rm -rf "$path"
+    if [ -n "$path" ]; then rm -rf "$path"; fi
 }
 
 # bad DESCRIPTION NEEDLE ARGS...: refused with --out $tmp/outN

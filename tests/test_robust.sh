@@ -9,21 +9,8 @@ set -u
 . "$(dirname "$0")/harness.sh"
 RESEAL=${2:?usage: $0 hoistdyn reseal}
 case $RESEAL in /*) ;; *) RESEAL=$OLDPWD/$RESEAL ;; esac   # harness.sh went into $tmp
-first_err() { head -n 1 "$tmp/err.txt"; }
 # a trip of a few seconds on a coarse output grid
 S=(--set geometry.l1_final=845 --set motion.v_max=2 --set output.points=5)
-
-# expect_refused NAME NEEDLE DIR ARGS...: exit 2, NEEDLE on stderr, DIR not created
-expect_refused() {
-    local what=$1 needle=$2 dir=$3
-    shift 3
-    run "$@"
-    local why=""
-    [ $rc -eq 2 ] || why="exit $rc, expected 2"
-    grep -qF -- "$needle" err.txt || why="${why:+$why; }stderr does not say '$needle'"
-    [ -n "$dir" ] && [ -e "$dir" ] && why="${why:+$why; }$dir was created"
-    if [ -z "$why" ]; then ok "$what -> $(first_err)"; else fail "$what: $why; stderr '$(first_err)'"; fi
-}
 
 # a pid that is surely not running, for "stale" temporaries
 dead_pid() {
@@ -61,12 +48,12 @@ if [ $rc -eq 2 ] && grep -q "fields.csv:3" err.txt; then ok "defect 2: nan time 
 else fail "defect 2: nan time in fields.csv: exit $rc, $(first_err)"; fi
 
 # ---- defects 3 and 4: counts that overflowed, checked before anything runs ----------------
-expect_refused "defect 3: numerics.h = 1e-12" "numerics.h" d3 run "${S[@]}" --set numerics.h=1e-12 --out d3
-expect_refused "defect 3: output rates of 1e-300 Hz" "output.rate" d3 run "${S[@]}" --set output.rate=1e-300 --set output.field_rate=1e-300 --out d3
-expect_refused "defect 3: output.field_rate of 1e-300 Hz" "output.field_rate" d3 run "${S[@]}" --set output.field_rate=1e-300 --out d3
-expect_refused "defect 4: motion.t_after = 3e7" "samples" d4 run "${S[@]}" --set motion.t_after=3e7 --out d4
-expect_refused "defect 4: a tiny motion.v_max" "samples" d4 run --set motion.v_max=1e-6 --set motion.a_max=1e-6 --out d4
-expect_refused "defect 4: compare --t-end 1e9" "samples" "" compare --t-end 1e9
+refused "defect 3: numerics.h = 1e-12" "numerics.h" d3 run "${S[@]}" --set numerics.h=1e-12 --out d3
+refused "defect 3: output rates of 1e-300 Hz" "output.rate" d3 run "${S[@]}" --set output.rate=1e-300 --set output.field_rate=1e-300 --out d3
+refused "defect 3: output.field_rate of 1e-300 Hz" "output.field_rate" d3 run "${S[@]}" --set output.field_rate=1e-300 --out d3
+refused "defect 4: motion.t_after = 3e7" "samples" d4 run "${S[@]}" --set motion.t_after=3e7 --out d4
+refused "defect 4: a tiny motion.v_max" "samples" d4 run --set motion.v_max=1e-6 --set motion.a_max=1e-6 --out d4
+refused "defect 4: compare --t-end 1e9" "samples" "" compare --t-end 1e9
 
 # ---- defect 6: result folders are whole --------------------------------------------------
 rm -rf d6; mkdir d6; mkdir d6/fields.csv   # writing fields.csv fails after timeseries.csv
@@ -172,21 +159,21 @@ else fail "defect 7: cut short and resealed: exit $rc, $(first_err)"; fi
 # ---- defect 8: long paths ----------------------------------------------------------------
 long=$tmp/$(printf 'd%.0s' $(seq 1 200))
 for _ in $(seq 1 19); do long=$long/$(printf 'e%.0s' $(seq 1 200)); done
-expect_refused "defect 8: --out of $(printf %s "$long" | wc -c) bytes" "--out" "" run "${S[@]}" --out "$long"
-expect_refused "defect 8: sweep --out of $(printf %s "$long" | wc -c) bytes" "--out" "" sweep --param pulley.c_p --values 0 --out "$long"
-expect_refused "defect 8: modes --along --out of $(printf %s "$long" | wc -c) bytes" "--out" "" modes --along --out "$long"
+refused "defect 8: --out of $(printf %s "$long" | wc -c) bytes" "--out" "" run "${S[@]}" --out "$long"
+refused "defect 8: sweep --out of $(printf %s "$long" | wc -c) bytes" "--out" "" sweep --param pulley.c_p --values 0 --out "$long"
+refused "defect 8: modes --along --out of $(printf %s "$long" | wc -c) bytes" "--out" "" modes --along --out "$long"
 if [ -z "$(find "$tmp" -name 'timeserie' -o -name 'fields.cs')" ]; then ok "defect 8: no truncated file names written"
 else fail "defect 8: truncated names written"; fi
 
 # ---- defect 9: the output folder checked first -------------------------------------------
-expect_refused 'defect 9: --out ""' "--out" "" run "${S[@]}" --out ""
+refused 'defect 9: --out ""' "--out" "" run "${S[@]}" --out ""
 touch afile
-expect_refused "defect 9: --out under a file, before the simulation" "--out" "" run --out afile/x
+refused "defect 9: --out under a file, before the simulation" "--out" "" run --out afile/x
 [ -s out.txt ] && fail "defect 9: the simulation ran before --out was refused"
-expect_refused 'defect 9: sweep --out ""' "--out" "" sweep --param pulley.c_p --values 0 --out ""
-expect_refused "defect 9: sweep --out under a file, before any run" "--out" "" sweep --param pulley.c_p --values 0 --out afile/x
-expect_refused "defect 9: study --out under a file, before any run" "--out" "" study paper --out afile/x
-expect_refused 'defect 9: modes --along --out ""' "--out" "" modes --along --out ""
+refused 'defect 9: sweep --out ""' "--out" "" sweep --param pulley.c_p --values 0 --out ""
+refused "defect 9: sweep --out under a file, before any run" "--out" "" sweep --param pulley.c_p --values 0 --out afile/x
+refused "defect 9: study --out under a file, before any run" "--out" "" study paper --out afile/x
+refused 'defect 9: modes --along --out ""' "--out" "" modes --along --out ""
 
 # ---- defect 11: a numerical failure says when, why and in what state -----------------------
 run run "${S[@]}" --set numerics.newton_max_iter=1 --out d11
@@ -271,10 +258,10 @@ echo precious >victim12 && ln -s "$tmp/victim12" link12.csv
 run_t0 compare --backends native-cosim --t-end 0.1 --csv link12.csv
 if [ $rc -eq 2 ] && [ "$(cat victim12)" = precious ]; then ok "defect 1: compare --csv LINK refused, its target untouched -> $(first_err)"
 else fail "defect 1: compare --csv LINK: exit $rc, target now '$(head -c 40 victim12)'"; fi
-expect_refused "defect 12: rope.count = 2147483648" "1..100" d12 run --set rope.count=2147483648 --out d12
+refused "defect 12: rope.count = 2147483648" "1..100" d12 run --set rope.count=2147483648 --out d12
 python_free_deep=$(printf '[%.0s' $(seq 1 1100))$(printf ']%.0s' $(seq 1 1100))
 printf '%s' "$python_free_deep" >deep.json
-expect_refused "defect 12: JSON 1100 levels deep" "nested deeper than 64 levels" d12 run deep.json --out d12
+refused "defect 12: JSON 1100 levels deep" "nested deeper than 64 levels" d12 run deep.json --out d12
 
 # ---- defect 13: input read whole -----------------------------------------------------------
 run_t() { timeout 20 "$B" "$@" >"$tmp/out.txt" 2>"$tmp/err.txt"; rc=$?; }
@@ -287,12 +274,12 @@ run_t analyze d13a --channel $'C1_U_dyn/../x'
 
 # ---- defect 14: NUL escapes --------------------------------------------------------------
 printf '{"pulley": {"m_p\\u0000junk": 5}}' >nul.json
-expect_refused "defect 14: a \\u0000 in a key" "NUL" d14 run nul.json --out d14
-expect_refused "defect 14: a \\u0000 in a --set value" "NUL" d14 run --set 'system.variant="tensioned\u0000x"' --out d14
+refused "defect 14: a \\u0000 in a key" "NUL" d14 run nul.json --out d14
+refused "defect 14: a \\u0000 in a --set value" "NUL" d14 run --set 'system.variant="tensioned\u0000x"' --out d14
 
 # ---- defect 15: meaningless values and slack ropes ----------------------------------------
-expect_refused "defect 15: rope.E = 1e-300" "rope.E" d15 run "${S[@]}" --set rope.E=1e-300 --out d15
-expect_refused "defect 15: rope.d = 1e-300" "rope.d" d15 run "${S[@]}" --set rope.d=1e-300 --out d15
+refused "defect 15: rope.E = 1e-300" "rope.E" d15 run "${S[@]}" --set rope.E=1e-300 --out d15
+refused "defect 15: rope.d = 1e-300" "rope.d" d15 run "${S[@]}" --set rope.d=1e-300 --out d15
 run run "${S[@]}" --set motion.v_max=4 --set motion.a_max=30 --out d15
 if [ $rc -eq 3 ] && grep -q '"valid":[[:space:]]*false' d15/run.json && grep -q '"invalid_from_s"' d15/run.json &&
    grep -q "NOT VALID from t = " out.txt; then
