@@ -18,22 +18,32 @@
 
 /* What the acceptance of a resolution looks at (docs/model.md, "Resolution"). */
 enum { M_C1U, M_C2U, M_PU, M_C1Y_L2, M_C2Y_L2, M_C1Y_MAX, M_C2Y_MAX, M_C1Y_RMS, M_C2Y_RMS,
-       M_TDL, M_TDR, M_TPL, M_COUNT };
+       M_TDL, M_TDR, M_TPL, M_TDL_LOW, M_TDR_LOW, M_TPL_LOW, M_T_RMS, M_T_MAX, M_COUNT };
 static const char *metric_name[M_COUNT] = {
     "C1_U_dyn L2", "C2_U_dyn L2", "P_U_dyn L2", "C1_Y L2", "C2_Y L2", "max|C1_Y|", "max|C2_Y|",
-    "rms C1_Y", "rms C2_Y", "T_drum_left dyn L2", "T_drum_right dyn L2", "T_P_left dyn L2"};
+    "rms C1_Y", "rms C2_Y", "T_drum_left dyn L2", "T_drum_right dyn L2", "T_P_left dyn L2",
+    "T_drum_left dyn<5Hz L2", "T_drum_right dyn<5Hz L2", "T_P_left dyn<5Hz L2", "rms T dyn (worst)",
+    "max T dyn (worst)"};
 static const char *metric_key[M_COUNT] = {
     "C1_U_dyn_l2", "C2_U_dyn_l2", "P_U_dyn_l2", "C1_Y_l2", "C2_Y_l2", "C1_Y_max", "C2_Y_max",
-    "C1_Y_rms", "C2_Y_rms", "T_drum_left_dyn_l2", "T_drum_right_dyn_l2", "T_P_left_dyn_l2"};
+    "C1_Y_rms", "C2_Y_rms", "T_drum_left_dyn_l2", "T_drum_right_dyn_l2", "T_P_left_dyn_l2",
+    "T_drum_left_dyn_below_5Hz_l2", "T_drum_right_dyn_below_5Hz_l2", "T_P_left_dyn_below_5Hz_l2",
+    "T_dyn_rms_worst", "T_dyn_max_worst"};
 /* the targets of the default resolution: L2 of the vertical responses below 0.5 %, maxima and
- * RMS of the lateral ones within 1 %, their L2 below 3 %, dynamic tensions within 1 % */
-static const double metric_limit[M_COUNT] = {0.005, 0.005, 0.005, 0.03, 0.03, 0.01, 0.01,
-                                             0.01, 0.01, 0.01, 0.01, 0.01};
+ * RMS of the lateral ones within 1 %, their L2 below 3 %, dynamic tensions within 1 % (in L2
+ * over the whole band and below 5 Hz, and in RMS and maximum) */
+static const double metric_limit[M_COUNT] = {0.005, 0.005, 0.005, 0.03, 0.03, 0.01, 0.01, 0.01,
+                                             0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01};
+
+/* The band of the dynamic tensions that the step resolves (docs/model.md, "Dynamic tensions"):
+ * a Gaussian low-pass of the step-rate tension, -3 dB at this frequency. */
+#define TENSION_BAND_HZ 5.0
 
 typedef struct {
     int n;                 /* samples */
     double dt;
     double *ch[8];         /* C1_U_dyn, C2_U_dyn, P_U_dyn, C1_Y, C2_Y, T_drum_left, T_drum_right, T_P_left */
+    double *low[3];        /* the three tensions low-passed (TENSION_BAND_HZ) before sampling */
     double cpu_s;
     int N_u, N_y[4];
 } series;
@@ -54,7 +64,24 @@ static void die(const char *what, const char *msg)
     exit(1);
 }
 
-/* Runs the base case with the assignments (NULL-terminated) and keeps the channels. */
+/* The Gaussian low-pass (-3 dB at fc) of a series of rate `rate` at sample j, the window cut
+ * at the ends and renormalised: a tension seen through an ideal load cell of that bandwidth,
+ * free of the aliasing of the step's high longitudinal modes that a plain sample carries. */
+static double gauss_at(const double *x, int n, double rate, double fc, int j)
+{
+    double sigma = sqrt(log(2.0)) / (2 * M_PI * fc) * rate; /* in samples */
+    int half = (int)ceil(3.5 * sigma);
+    double s = 0, ws = 0;
+    for (int q = j - half < 0 ? 0 : j - half; q <= j + half && q < n; q++) {
+        double w = exp(-0.5 * ((q - j) / sigma) * ((q - j) / sigma));
+        s += w * x[q], ws += w;
+    }
+    return s / ws;
+}
+
+/* Runs the base case with the assignments (NULL-terminated) and keeps the channels at the
+ * output rate; the run itself samples every step, so that the tensions can be low-passed
+ * from the step-rate series. */
 static series run_case(const char *const *sets)
 {
     hd_scenario sc;
@@ -62,18 +89,30 @@ static series run_case(const char *const *sets)
     hd_error err;
     for (int i = 0; sets && sets[i]; i++)
         if (hd_scenario_set(&sc, sets[i], &err) != HD_OK) die(sets[i], err.msg);
+    double rate = sc.output_rate;
+    int every = (int)lround(1 / (sc.h * rate));
+    if (every < 1 || fabs(every * sc.h * rate - 1) > 1e-9) every = 1; /* the step does not divide */
+    sc.output_rate = rate * every;
     static hd_hoist h;
     if (hd_hoist_build(&h, &sc, 1, &err) != HD_OK) die("building the hoist", err.msg);
     hd_run_result r;
     double c0 = cpu_now();
     if (hd_run_trip(&h, 0, NULL, NULL, &r, &err) != HD_OK) die("running the trip", err.msg);
-    series s = {.n = r.n_samples, .dt = 1.0 / sc.output_rate, .cpu_s = cpu_now() - c0, .N_u = sc.N_u};
+    series s = {.n = (r.n_samples - 1) / every + 1, .dt = 1.0 / rate, .cpu_s = cpu_now() - c0,
+                .N_u = sc.N_u};
     for (int k = 0; k < 4; k++) s.N_y[k] = h.sec[k] >= 0 ? h.N_y[k] : 0;
+    double *fine = malloc((size_t)r.n_samples * sizeof(double));
     for (int c = 0; c < 8; c++) {
         s.ch[c] = calloc((size_t)s.n, sizeof(double));
         int col = hd_observe_find(&r.ch, channel_names[c]);
-        for (int i = 0; col >= 0 && i < s.n; i++) s.ch[c][i] = r.series[(size_t)i * r.ch.n + col];
+        for (int i = 0; col >= 0 && i < s.n; i++) s.ch[c][i] = r.series[(size_t)i * every * r.ch.n + col];
+        if (c < 5) continue;
+        s.low[c - 5] = calloc((size_t)s.n, sizeof(double));
+        for (int j = 0; col >= 0 && j < r.n_samples; j++) fine[j] = r.series[(size_t)j * r.ch.n + col];
+        for (int i = 0; col >= 0 && i < s.n; i++)
+            s.low[c - 5][i] = gauss_at(fine, r.n_samples, sc.output_rate, TENSION_BAND_HZ, i * every);
     }
+    free(fine);
     hd_run_result_free(&r);
     hd_hoist_free(&h);
     return s;
@@ -82,6 +121,7 @@ static series run_case(const char *const *sets)
 static void series_free(series *s)
 {
     for (int c = 0; c < 8; c++) free(s->ch[c]);
+    for (int c = 0; c < 3; c++) free(s->low[c]);
 }
 
 /* Tension minus its centred moving average over `window` seconds: the dynamic part. */
@@ -132,10 +172,21 @@ static void metrics(const series *a, const series *ref, double *m)
     m[M_C1Y_RMS] = fabs(rms(a->ch[3], n) / rms(ref->ch[3], n) - 1);
     m[M_C2Y_RMS] = fabs(rms(a->ch[4], n) / rms(ref->ch[4], n) - 1);
     double *da = malloc((size_t)n * sizeof(double)), *dr = malloc((size_t)n * sizeof(double));
+    m[M_T_RMS] = m[M_T_MAX] = 0;
     for (int c = 5; c < 8; c++) {
         dynamic_part(a->ch[c], n, a->dt, 2.0, da);
         dynamic_part(ref->ch[c], n, ref->dt, 2.0, dr);
-        m[M_TDL + c - 5] = max_abs(dr, n) > 0 ? rel_l2(da, dr, n) : 0;
+        if (max_abs(dr, n) == 0) { /* no pulley: the channel is absent */
+            m[M_TDL + c - 5] = m[M_TDL_LOW + c - 5] = 0;
+            continue;
+        }
+        m[M_TDL + c - 5] = rel_l2(da, dr, n);
+        double d_rms = fabs(rms(da, n) / rms(dr, n) - 1), d_max = fabs(max_abs(da, n) / max_abs(dr, n) - 1);
+        m[M_T_RMS] = d_rms > m[M_T_RMS] ? d_rms : m[M_T_RMS];
+        m[M_T_MAX] = d_max > m[M_T_MAX] ? d_max : m[M_T_MAX];
+        dynamic_part(a->low[c - 5], n, a->dt, 2.0, da);
+        dynamic_part(ref->low[c - 5], n, ref->dt, 2.0, dr);
+        m[M_TDL_LOW + c - 5] = rel_l2(da, dr, n);
     }
     free(da);
     free(dr);
@@ -223,6 +274,11 @@ int main(int argc, char **argv)
         {"step", "h = 5 ms", {"numerics.h=0.005"}, {"numerics.h=0.0025"}},
         {"step", "h = 2.5 ms (default)", {"numerics.h=0.0025"}, {"numerics.h=0.00125"}},
         {"step", "h = 2 ms", {"numerics.h=0.002"}, {"numerics.h=0.001"}},
+        /* the dynamic tensions' convergence in h against one reference, an eighth of the step */
+        {"tension", "h = 2.5 ms (default)", {NULL}, {"numerics.h=0.0003125"}},
+        {"tension", "h = 1.25 ms", {"numerics.h=0.00125"}, {"numerics.h=0.0003125"}},
+        {"tension", "h = 0.625 ms", {"numerics.h=0.000625"}, {"numerics.h=0.0003125"}},
+        {"tension", "h = 2.5 ms, c_p = 2e5", {"pulley.c_p=2e5"}, {"pulley.c_p=2e5", "numerics.h=0.0003125"}},
     };
     static const comparison cases[] = {
         {"base", "default resolution", {NULL}, {ALL_DOUBLED}},

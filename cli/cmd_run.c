@@ -289,6 +289,7 @@ static cJSON *run_record(const hd_hoist *h, const hd_run_result *r, int fields, 
     cJSON_AddNumberToObject(s, "factorizations", (double)r->factorizations);
     cJSON_AddNumberToObject(s, "refactorizations", (double)r->refactorizations);
     cJSON_AddNumberToObject(s, "retries", (double)r->stats.retries);
+    cJSON_AddNumberToObject(s, "restarts_at_acceleration_jumps", (double)r->stats.restarts);
     cJSON_AddNumberToObject(s, "max_constraint_residual_m", r->stats.max_constraint_residual);
     cJSON_AddNumberToObject(s, "max_equilibrium_residual_N", r->stats.max_residual);
     cJSON_AddNumberToObject(s, "coordinates", h->model.n_q);

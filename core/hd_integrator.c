@@ -66,7 +66,8 @@ hd_status hd_integrator_init(hd_integrator *it, const hd_model *m, const hd_inte
         return hd_error_set(err, HD_ESYSTEM, "out of memory");
     }
     it->scratch = malloc((size_t)hd_residual_scratch_size(m) * sizeof(double) + 1);
-    if (!it->scratch || hd_integrator_snapshot_alloc(it, &it->retry_save) != HD_OK) {
+    if (!it->scratch || hd_integrator_snapshot_alloc(it, &it->retry_save) != HD_OK ||
+        hd_integrator_snapshot_alloc(it, &it->break_save) != HD_OK) {
         hd_integrator_free(it);
         return hd_error_set(err, HD_ESYSTEM, "out of memory");
     }
@@ -83,6 +84,7 @@ void hd_integrator_free(hd_integrator *it)
     free(it->mem);
     free(it->scratch);
     hd_integrator_snapshot_free(&it->retry_save);
+    hd_integrator_snapshot_free(&it->break_save);
     hd_blocksolve_free(&it->bs);
     hd_step_matrices_free(&it->sm, it->m);
     hd_linsolve_free(&it->ls);
@@ -121,6 +123,37 @@ static hd_status start_failed(hd_integrator *it, const char *what, hd_error *err
     return hd_error_set(err, HD_ENUMERIC, "computing %s at t = %.6f s failed: %s; %s", what, it->t, reason, state);
 }
 
+/* The first kinematic break in (a, b], or -1. */
+static double break_in(const hd_model *m, double a, double b)
+{
+    for (int k = 0; k < m->n_breaks; k++)
+        if (m->breaks[k] > a && m->breaks[k] <= b) return m->breaks[k];
+    return -1;
+}
+
+/* Consistent accelerations and multipliers of the present q, qd, with the frame it->frame:
+ * M qdd + G^T y = Q - C qd - K q - f, G qdd = g''. The generalized-alpha acceleration
+ * variable restarts from them. */
+static hd_status consistent_accelerations(hd_integrator *it, const char *what, hd_error *err)
+{
+    const hd_model *m = it->m;
+    int nq = m->n_q, nc = m->n_con;
+    hd_assemble_linear(m, &it->frame, &it->sm);
+    hd_assemble_nonlinear(m, &it->frame, it->q, 0, &it->sm);
+    memset(it->qdd, 0, (size_t)nq * sizeof(double));
+    memset(it->lambda, 0, (size_t)nc * sizeof(double));
+    hd_residual(m, &it->frame, &it->sm, it->q, it->qd, it->qdd, it->lambda, it->r);
+    for (int i = 0; i < nq; i++) it->rhs[i] = -it->r[i];
+    for (int c = 0; c < nc; c++) it->rhs[nq + c] = it->frame.g_dd[c];
+    hd_newton_matrix(m, &it->frame, &it->sm, 1, 0, 0, 1, it->Ax);
+    hd_status st = solve_fresh(it, err);
+    if (st != HD_OK) return start_failed(it, what, err);
+    memcpy(it->qdd, it->rhs, (size_t)nq * sizeof(double));
+    for (int c = 0; c < nc; c++) it->lambda[c] = -it->rhs[nq + c];
+    memcpy(it->acc, it->qdd, (size_t)nq * sizeof(double));
+    return HD_OK;
+}
+
 hd_status hd_integrator_start(hd_integrator *it, double t0, const double *q0, const double *qd0,
                               hd_error *err)
 {
@@ -146,20 +179,12 @@ hd_status hd_integrator_start(hd_integrator *it, double t0, const double *q0, co
         if ((st = solve_fresh(it, err)) != HD_OK) return start_failed(it, "the static state", err);
         memcpy(it->q, it->rhs, (size_t)nq * sizeof(double));
     }
-    /* consistent accelerations: M qdd + G^T y = Q - C qd - K q - f, G qdd = g''(t0) */
-    hd_assemble_linear(m, &it->frame, &it->sm);
-    hd_assemble_nonlinear(m, &it->frame, it->q, 0, &it->sm);
-    memset(it->qdd, 0, (size_t)nq * sizeof(double));
-    memset(it->lambda, 0, (size_t)nc * sizeof(double));
-    hd_residual(m, &it->frame, &it->sm, it->q, it->qd, it->qdd, it->lambda, it->r);
-    for (int i = 0; i < nq; i++) it->rhs[i] = -it->r[i];
-    for (int c = 0; c < nc; c++) it->rhs[nq + c] = it->frame.g_dd[c];
-    hd_newton_matrix(m, &it->frame, &it->sm, 1, 0, 0, 1, it->Ax);
-    if ((st = solve_fresh(it, err)) != HD_OK) return start_failed(it, "the initial accelerations", err);
-    memcpy(it->qdd, it->rhs, (size_t)nq * sizeof(double));
-    for (int c = 0; c < nc; c++) it->lambda[c] = -it->rhs[nq + c];
-    memcpy(it->acc, it->qdd, (size_t)nq * sizeof(double));
-    return HD_OK;
+    /* consistent accelerations (from the right limit when the kinematics jump at t0) */
+    if (break_in(m, t0 - 1e-12 * (1 + fabs(t0)), t0 + 1e-12 * (1 + fabs(t0))) >= 0)
+        set_frame(it, nextafter(t0, INFINITY));
+    st = consistent_accelerations(it, "the initial accelerations", err);
+    it->frame.t = t0;
+    return st;
 }
 
 typedef enum { STEP_OK, STEP_NAN, STEP_SLOW, STEP_LINALG } step_result;
@@ -311,14 +336,14 @@ static double apply_update(hd_integrator *it, double gp, double bp, double s)
  * coupling tangent left out of the matrix is not small where the dynamic tension is a large
  * part of the static one (the short compensating rope at the pulley). STEP_SLOW hands the
  * step to full Newton. */
-static step_result try_step_structured(hd_integrator *it, double h, double *res_out, int *iters_out,
-                                       hd_error *err)
+static step_result try_step_structured(hd_integrator *it, double h, double t_end, double *res_out,
+                                       int *iters_out, hd_error *err)
 {
     const hd_model *m = it->m;
     int nq = m->n_q, nc = m->n_con;
     double am = it->alpha_m, af = it->alpha_f, ga = it->gamma, be = it->beta;
     double bp = (1 - am) / (h * h * be * (1 - af)), gp = ga / (h * be), s = be * h * h;
-    set_frame(it, it->t + h);
+    set_frame(it, t_end);
     predict(it, h);
     unsigned redo = !it->block_valid || it->block_h != h ? ~0u : drifted_sections(it);
     if (redo) {
@@ -378,15 +403,15 @@ static step_result try_step_structured(hd_integrator *it, double h, double *res_
 
 /* One generalized-alpha step of size h by full Newton with the exact tangent (KLU), into the
  * trial arrays; the accepted state is not touched, so a failed step changes nothing. */
-static step_result try_step(hd_integrator *it, double h, double *res_out, int *iters_out,
-                            hd_error *err)
+static step_result try_step(hd_integrator *it, double h, double t_end, double *res_out,
+                            int *iters_out, hd_error *err)
 {
     const hd_model *m = it->m;
     int nq = m->n_q, nc = m->n_con;
     double am = it->alpha_m, af = it->alpha_f, ga = it->gamma, be = it->beta;
     double bp = (1 - am) / (h * h * be * (1 - af)), gp = ga / (h * be), s = be * h * h;
     double ftol = it->p.force_tol * it->p.force_scale;
-    set_frame(it, it->t + h);
+    set_frame(it, t_end);
     hd_assemble_linear(m, &it->frame, &it->sm);
     predict(it, h);
     for (int k = 0; k < it->p.max_iter; k++) {
@@ -414,7 +439,7 @@ static step_result try_step(hd_integrator *it, double h, double *res_out, int *i
     return STEP_SLOW;
 }
 
-static void accept(hd_integrator *it, double h)
+static void accept(hd_integrator *it, double t_end)
 {
     int nq = it->m->n_q;
     double am = it->alpha_m, af = it->alpha_f;
@@ -428,7 +453,7 @@ static void accept(hd_integrator *it, double h)
     SWAP(it->acc, it->acc1);
     SWAP(it->lambda, it->lambda1);
 #undef SWAP
-    it->t += h;
+    it->t = t_end;
     it->stats.steps++;
 }
 
@@ -448,20 +473,21 @@ static void describe_state(const hd_integrator *it, char *buf, size_t len)
                       it->q[hd_model_body_dof(m, b)]);
 }
 
-static hd_status advance(hd_integrator *it, double h, int depth, hd_error *err)
+/* One step of size h whose equations hold at t_end (it->t + h, or the left limit of a break). */
+static hd_status advance(hd_integrator *it, double h, double t_end, int depth, hd_error *err)
 {
     double res = 0;
     int iters = 0;
     step_result sr = STEP_SLOW;
     if (it->p.reuse_jacobian) {
-        sr = try_step_structured(it, h, &res, &iters, err);
+        sr = try_step_structured(it, h, t_end, &res, &iters, err);
         if (sr != STEP_OK) it->stats.fallbacks++, it->block_valid = 0;
     }
     /* full Newton with the exact tangent: the default's fallback for strongly nonlinear
      * states, or the method itself without reuse_jacobian */
-    if (sr != STEP_OK) sr = try_step(it, h, &res, &iters, err);
+    if (sr != STEP_OK) sr = try_step(it, h, t_end, &res, &iters, err);
     if (sr == STEP_OK) {
-        accept(it, h);
+        accept(it, t_end);
         return HD_OK;
     }
     if (depth < it->p.max_halvings) {
@@ -469,8 +495,8 @@ static hd_status advance(hd_integrator *it, double h, int depth, hd_error *err)
         /* the first half may succeed and the second fail: keep the state to go back to, so
          * that a failed advance changes nothing (the outermost call restores) */
         if (depth == 0) hd_integrator_save(it, &it->retry_save);
-        hd_status st = advance(it, h / 2, depth + 1, err);
-        if (st == HD_OK) st = advance(it, h / 2, depth + 1, err);
+        hd_status st = advance(it, h / 2, it->t + h / 2, depth + 1, err);
+        if (st == HD_OK) st = advance(it, h / 2, t_end, depth + 1, err);
         if (st != HD_OK && depth == 0) hd_integrator_restore(it, &it->retry_save);
         return st;
     }
@@ -489,11 +515,39 @@ static hd_status advance(hd_integrator *it, double h, int depth, hd_error *err)
                         it->p.newton_tol * it->p.force_scale, state);
 }
 
+/* A step across a break of the kinematics (a jump of the prescribed acceleration): sampled
+ * at the step's end, the jump would act as if it happened anywhere within the step, an error
+ * of the order of h in everything it excites. Instead the step ends on the break with the
+ * frame's left limit, the accelerations and multipliers restart from the right limit (as at
+ * t = 0), and the rest of the step follows. A break closer than 1e-3 h to the step's end is
+ * taken at the end. */
+static hd_status advance_across_breaks(hd_integrator *it, double h, double tb, hd_error *err)
+{
+    double t1 = it->t + h, tol = 1e-3 * h;
+    hd_integrator_save(it, &it->break_save);
+    hd_status st = HD_OK;
+    while (st == HD_OK && tb >= 0) {
+        int at_end = tb >= t1 - tol;
+        double piece = at_end ? (it->t == it->break_save.t ? h : t1 - it->t) : tb - it->t;
+        st = advance(it, piece, nextafter(tb, -INFINITY), 0, err);
+        if (st != HD_OK) break;
+        set_frame(it, nextafter(tb, INFINITY));
+        st = consistent_accelerations(it, "the accelerations after a jump of the kinematics", err);
+        it->t = at_end ? t1 : tb;
+        it->stats.restarts++;
+        tb = at_end ? -1 : break_in(it->m, it->t + tol, t1 + tol);
+    }
+    if (st == HD_OK && it->t < t1) st = advance(it, t1 - it->t, t1, 0, err);
+    if (st != HD_OK) hd_integrator_restore(it, &it->break_save);
+    return st;
+}
+
 hd_status hd_integrator_advance(hd_integrator *it, double h, hd_error *err)
 {
     hd_error local;
     if (!err) err = &local;
-    return advance(it, h, 0, err);
+    double tb = break_in(it->m, it->t + 1e-3 * h, it->t + h * (1 + 1e-3));
+    return tb >= 0 ? advance_across_breaks(it, h, tb, err) : advance(it, h, it->t + h, 0, err);
 }
 
 hd_status hd_integrator_snapshot_alloc(const hd_integrator *it, hd_integrator_snapshot *s)

@@ -11,7 +11,12 @@
  *
  * A step that does not converge changes nothing and is retried as two half steps, down to
  * 1/8 of the step; then hd_integrator_advance fails with the time, the reason and the
- * state. */
+ * state.
+ *
+ * A step across one of the model's breaks (a jump of the prescribed acceleration,
+ * hd_model_set_breaks) ends on the break with the kinematics' left limit, restarts the
+ * accelerations and multipliers from the right limit and goes on to t + h: the jump then
+ * acts at its time, not anywhere within the step. */
 #ifndef HD_INTEGRATOR_H
 #define HD_INTEGRATOR_H
 
@@ -41,6 +46,7 @@ typedef struct {
     long residuals;                   /* residual evaluations */
     long block_factorizations;        /* of the structured solver */
     long fallbacks;                   /* steps the structured solver handed to full Newton */
+    long restarts;                    /* restarts at breaks of the kinematics */
     long single_corrections;          /* lateral families accepted after one correction */
     long lateral_families;            /* lateral families over the structured steps */
     double max_constraint_residual;   /* max |G q - g| over all accepted steps [m] */
@@ -82,6 +88,7 @@ typedef struct {
     double crate;                   /* measured contraction rate, < 0 unknown */
     int since_check;                /* steps since the rate was last measured */
     hd_integrator_snapshot retry_save;  /* the state before a halved step */
+    hd_integrator_snapshot break_save;  /* the state before a step across a break */
     hd_integrator_stats stats;
 } hd_integrator;
 

@@ -94,6 +94,12 @@ void hd_model_set_kinematics(hd_model *m, hd_kinematics_fn fn, const void *ctx)
     m->kin_ctx = ctx;
 }
 
+void hd_model_set_breaks(hd_model *m, const double *t, int n)
+{
+    m->n_breaks = n < HD_MAX_BREAKS ? (n > 0 ? n : 0) : HD_MAX_BREAKS;
+    for (int k = 0; k < m->n_breaks; k++) m->breaks[k] = t[k];
+}
+
 /* Gauss points for the quadratic and cubic coupling: the integrands are products of three
  * or four slopes. As many points as functions (times the lateral map's stretch, where the
  * mapped functions oscillate faster), plus 8, changes the default trip by less than 1e-4

@@ -19,6 +19,7 @@
 #include "hd_error.h"
 
 #define HD_MAX_SECTIONS 4
+#define HD_MAX_BREAKS 8
 #define HD_MAX_BODIES 8
 #define HD_MAX_CONSTRAINTS 16
 
@@ -96,6 +97,10 @@ typedef struct {
     int n;                      /* coordinates + multipliers */
     hd_kinematics_fn kinematics;
     const void *kin_ctx;
+    /* times at which the kinematics' accelerations jump (ascending): the integrator ends a
+     * step on each and restarts from its right limit (hd_integrator.h) */
+    double breaks[HD_MAX_BREAKS];
+    int n_breaks;
     /* sparse pattern of the Newton matrix [S G^T; G 0] (compressed columns) and where each
      * model entry lives in it */
     int nnz;
@@ -136,6 +141,8 @@ int hd_model_add_body(hd_model *m, const char *name, double c, double k);
 int hd_model_add_constraint(hd_model *m, const char *name, int sec, hd_field field, int end,
                             int n_body, const int *body, const double *coef);
 void hd_model_set_kinematics(hd_model *m, hd_kinematics_fn fn, const void *ctx);
+/* The kinematics' breaks (ascending, at most HD_MAX_BREAKS; more are ignored). */
+void hd_model_set_breaks(hd_model *m, const double *t, int n);
 /* Builds integrals, quadrature tables and the sparse pattern. */
 hd_status hd_model_finalize(hd_model *m, hd_error *err);
 

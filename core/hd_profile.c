@@ -149,3 +149,14 @@ void hd_profile_eval(const hd_profile *p, double t, double *s, double *v, double
     if (a)
         *a = aa;
 }
+
+int hd_profile_breaks(const hd_profile *p, double *t)
+{
+    if (p->j_max > 0) return 0;
+    int n = 0;
+    t[n++] = 0;
+    t[n++] = p->t_acc;
+    if (p->t_cruise > 0) t[n++] = p->t_acc + p->t_cruise;
+    t[n++] = p->t_trip;
+    return n;
+}

@@ -28,4 +28,10 @@ hd_status hd_profile_init(hd_profile *p, double distance, double v_max, double a
  * Any of s, v, a may be NULL. */
 void hd_profile_eval(const hd_profile *p, double t, double *s, double *v, double *a);
 
+/* The times at which the acceleration jumps (the trapezoid's phase boundaries, the start
+ * included; none for the S-curve, whose acceleration is continuous), ascending, at most 4.
+ * Returns their number. At a break hd_profile_eval gives one of the two limits; the other is
+ * the value at the neighbouring representable time (docs/model.md "Time integration"). */
+int hd_profile_breaks(const hd_profile *p, double *t);
+
 #endif

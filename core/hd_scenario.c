@@ -165,6 +165,11 @@ static const hd_scenario_key keys[] = {
         "contraction rate, is below this fraction of the step's first correction"),
     INT("numerics", "newton_max_iter", newton_max_iter, CLOSED(1, 100), 12,
         "Newton iterations per step before the step fails"),
+    {.group = "numerics", .name = "acceleration_breaks", .type = HD_KEY_BOOL,
+     .offset = offsetof(hd_scenario, acceleration_breaks), CLOSED(0, 1), .def = 1, .unit = "-",
+     .doc = "true: a step ends on each jump of the trapezoid's acceleration and restarts from "
+            "its right limit (second order in h); false: the jump is sampled at the step's end "
+            "(first order, as co-simulated engines do)"},
     {.group = "numerics", .name = "reuse_jacobian", .type = HD_KEY_BOOL,
      .offset = offsetof(hd_scenario, reuse_jacobian), CLOSED(0, 1), .def = 1, .unit = "-",
      .doc = "true: structured modified Newton (block LU per section and family, constraint "

@@ -88,6 +88,8 @@ typedef struct {
     double rho_inf;       /* numerics.rho_inf spectral radius at infinity, [0, 1] */
     double newton_tol;    /* numerics.newton_tol  relative tolerance on the Newton update */
     int newton_max_iter;  /* numerics.newton_max_iter */
+    int acceleration_breaks; /* numerics.acceleration_breaks (bool): steps end on the jumps of
+                             * the prescribed acceleration (hd_integrator.h) */
     int reuse_jacobian;   /* numerics.reuse_jacobian (bool): keep the LU factors across Newton
                              iterations and steps, refactor only when convergence slows */
 

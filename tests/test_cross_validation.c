@@ -3,7 +3,9 @@
  * each engine, for every engine plugin this build made (HD_HAVE_*: one that does not load
  * fails, it is not skipped) and each of its integrators or steppers. The reference is the
  * native run at h = 0.125 ms; how converged it is, is printed (native at 0.25 ms against
- * it). */
+ * it). The engines sample the jumps of the trapezoid's acceleration at their step, a first-
+ * order error the native DAE avoids (numerics.acceleration_breaks); the order of the coupling
+ * itself is measured against a native reference that samples them too. */
 #include <stdio.h>
 #include <string.h>
 
@@ -68,8 +70,12 @@ int main(void)
      * modes would make this test take ten times as long) */
     sc.N_y = 8;
     const double T = 30.0;
-    hd_run_result ref, fine;
-    if (native_run(sc, 1.25e-4, T, &ref) || native_run(sc, 2.5e-4, T, &fine)) return tu_finish() + 1;
+    hd_run_result ref, fine, ref_sampled;
+    hd_scenario sampled = sc;
+    sampled.acceleration_breaks = 0;
+    if (native_run(sc, 1.25e-4, T, &ref) || native_run(sc, 2.5e-4, T, &fine) ||
+        native_run(sampled, 1.25e-4, T, &ref_sampled))
+        return tu_finish() + 1;
     printf("relative L2 error [%%] against native at h = 0.125 ms over 0..%.0f s\n  %-34s", T, "run");
     for (int c = 0; c < NCH; c++) printf(" %10s", channels[c]);
     printf(" %8s\n", "wall [s]");
@@ -114,10 +120,14 @@ int main(void)
         /* a higher-order engine must not be wasted: with the iterated coupling (trapezoidal
          * loads) RK4 and the exact integrator converge faster than first order */
         if (strstr(names[i], "rk4") || !strcmp(names[i], "native-cosim")) {
-            double order = INFINITY;
-            for (int c = 0; c < 3; c++) order = fmin(order, log(eb[c] / ea[c]) / log(4.0));
-            CHECK(order > 1.05, "%s: observed order from 1 ms to 0.25 ms above 1 on every conveyance and the pulley "
-                  "(lowest %.2f)", names[i], order);
+            double order = INFINITY, sa[NCH], sb[NCH];
+            snprintf(label, sizeof label, "  same, jumps sampled, 0.25 ms");
+            row(label, &a, &ref_sampled, sa);
+            snprintf(label, sizeof label, "  same, jumps sampled, 1 ms");
+            row(label, &b, &ref_sampled, sb);
+            for (int c = 0; c < 3; c++) order = fmin(order, log(sb[c] / sa[c]) / log(4.0));
+            CHECK(order > 1.05, "%s: observed order from 1 ms to 0.25 ms above 1 on every conveyance and the pulley, "
+                  "against the native DAE with the jumps sampled too (lowest %.2f)", names[i], order);
         }
         hd_run_result_free(&a), hd_run_result_free(&b);
         /* the whole trip at the default step: no blow-up with the 4 t pulley on 853 m of rope */
@@ -129,6 +139,6 @@ int main(void)
         hd_run_result_free(&full);
         hd_backend_unload(&br);
     }
-    hd_run_result_free(&ref), hd_run_result_free(&fine);
+    hd_run_result_free(&ref), hd_run_result_free(&fine), hd_run_result_free(&ref_sampled);
     return tu_finish();
 }

@@ -130,7 +130,7 @@ int main(void)
     window_stats(&base, "C2_U_dyn", 20, 55, &tm2, &tr2);
     window_stats(&trad, "C1_U_dyn", 20, 55, &xm1, &xr1);
     window_stats(&trad, "C2_U_dyn", 20, 55, &xm2, &xr2);
-    const double doc[8] = {31.3, 16.1, 67.0, 40.7, 45.5, 28.0, 31.0, 17.5}, got[8] = {tm1, tr1, xm1, xr1, tm2, tr2, xm2, xr2};
+    const double doc[8] = {31.5, 16.2, 67.2, 40.8, 45.4, 28.0, 31.1, 17.6}, got[8] = {tm1, tr1, xm1, xr1, tm2, tr2, xm2, xr2};
     double worst = 0;
     for (int k = 0; k < 8; k++) worst = fmax(worst, fabs(got[k] - doc[k]));
     CHECK(worst < 0.05, "cruise max / RMS [mm]: C1 tensioned %.1f / %.1f, traditional %.1f / %.1f; C2 tensioned %.1f / "
