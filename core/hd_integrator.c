@@ -123,6 +123,11 @@ static hd_status start_failed(hd_integrator *it, const char *what, hd_error *err
     return hd_error_set(err, HD_ENUMERIC, "computing %s at t = %.6f s failed: %s; %s", what, it->t, reason, state);
 }
 
+/* A break this close (relative to h) to a step's end is taken at the end: the prescribed ends
+ * are then off by v BREAK_SNAP h for one step (34 nm at 13.66 m/s and h = 2.5 ms), while a piece
+ * of a step this short is still well conditioned (its matrix is M / h^2 dominated). */
+#define BREAK_SNAP 1e-6
+
 /* The first kinematic break in (a, b], or -1. */
 static double break_in(const hd_model *m, double a, double b)
 {
@@ -519,11 +524,11 @@ static hd_status advance(hd_integrator *it, double h, double t_end, int depth, h
  * at the step's end, the jump would act as if it happened anywhere within the step, an error
  * of the order of h in everything it excites. Instead the step ends on the break with the
  * frame's left limit, the accelerations and multipliers restart from the right limit (as at
- * t = 0), and the rest of the step follows. A break closer than 1e-3 h to the step's end is
+ * t = 0), and the rest of the step follows. A break closer than BREAK_SNAP h to the step's end is
  * taken at the end. */
 static hd_status advance_across_breaks(hd_integrator *it, double h, double tb, hd_error *err)
 {
-    double t1 = it->t + h, tol = 1e-3 * h;
+    double t1 = it->t + h, tol = BREAK_SNAP * h;
     hd_integrator_save(it, &it->break_save);
     hd_status st = HD_OK;
     while (st == HD_OK && tb >= 0) {
@@ -546,7 +551,7 @@ hd_status hd_integrator_advance(hd_integrator *it, double h, hd_error *err)
 {
     hd_error local;
     if (!err) err = &local;
-    double tb = break_in(it->m, it->t + 1e-3 * h, it->t + h * (1 + 1e-3));
+    double tb = break_in(it->m, it->t + BREAK_SNAP * h, it->t + h * (1 + BREAK_SNAP));
     return tb >= 0 ? advance_across_breaks(it, h, tb, err) : advance(it, h, it->t + h, 0, err);
 }
 
