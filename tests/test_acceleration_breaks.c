@@ -4,7 +4,9 @@
  * 1. Second order across the jump at the end of the acceleration (18.2 s, between two steps):
  *    the first 24 s of the default trip (N_y = 8) at h = 2.5 and 1.25 ms against 0.3125 ms.
  *    Sampling the jump at the step's end instead (acceleration_breaks = false) is first order
- *    and must be measurably worse; a restart from the left limit, or no restart, fails the order.
+ *    and must be measurably worse. Ending the step on the jump without the restart (or with a
+ *    restart from the left limit) is second order too but 4 times less accurate: C1_U_dyn
+ *    7.5e-4 at 2.5 ms against 1.9e-4, which the bound on the error catches.
  * 2. The run does not depend on the output rate: at V_max = 12 m/s the jump (16.0 s) falls on
  *    a step, and 100 and 400 Hz of output must give the same trajectory (sampled jumps differ by
  *    3e-5 relative right after 16 s, and the difference grows).
@@ -73,6 +75,9 @@ int main(void)
                "sampled %.3e %.3e, order %.2f\n",
                channels[c], T, e_on[0][c], e_on[1][c], order, e_off[0][c], e_off[1][c], order_off);
         CHECK(order > 1.8, "%s: second order across the jump (observed %.2f)", channels[c], order);
+        if (c == 0)
+            CHECK(e_on[0][0] < 2.5e-4, "C1_U_dyn at h = 2.5 ms within 2.5e-4 of the reference (%.2e; without the "
+                  "restart at the jump 7.5e-4)", e_on[0][0]);
         CHECK(e_off[1][c] > 3 * e_on[1][c], "%s: the sampled jump is worse by more than 3 times at h = 1.25 ms "
               "(%.1f times)", channels[c], e_off[1][c] / e_on[1][c]);
     }
