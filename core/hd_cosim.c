@@ -271,7 +271,7 @@ static void accept_bodies(hd_cosim *cs, double h, const double *f_new)
     cs->stats.steps++;
 }
 
-hd_status hd_cosim_advance(hd_cosim *cs, double h, hd_error *err)
+static hd_status coupled_step(hd_cosim *cs, double h, hd_error *err)
 {
     const hd_hoist *ho = &cs->hoist;
     double t = cs->it.t, mass[HD_B_COUNT], other[HD_B_COUNT];
@@ -349,4 +349,22 @@ hd_status hd_cosim_advance(hd_cosim *cs, double h, hd_error *err)
                         "C2 U = %.4g, pulley U = %.4g m",
                         cs->api->name, t, h, res, cs->p.max_iter, cs->p.tol, cs->bv.pos[HD_B_UC1],
                         cs->bv.pos[HD_B_UC2], cs->bv.pos[HD_B_UP]);
+}
+
+/* A coupled step that contains a jump of the prescribed acceleration is split on it, so that
+ * the engine's mid-step loads and the ropes' step ends lie on the right side of the jump
+ * (docs/model.md, "Jumps of the prescribed acceleration"); a jump within 1e-6 h of the step's
+ * end is left to the ropes' own step, which ends on its left limit. */
+hd_status hd_cosim_advance(hd_cosim *cs, double h, hd_error *err)
+{
+    const hd_model *m = &cs->hoist.model;
+    double t = cs->it.t, snap = 1e-6 * h;
+    for (int k = 0; k < m->n_breaks; k++) {
+        double tb = m->breaks[k];
+        if (tb > t + snap && tb < t + h - snap) {
+            hd_status st = coupled_step(cs, tb - t, err);
+            return st != HD_OK ? st : coupled_step(cs, t + h - cs->it.t, err);
+        }
+    }
+    return coupled_step(cs, h, err);
 }

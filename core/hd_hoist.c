@@ -338,11 +338,12 @@ static hd_status build(hd_hoist *h, const hd_scenario *sc, int with_slope, const
     }
     m->gauss_points = sc->gauss_points;
     hd_model_set_kinematics(m, hoist_kinematics, h);
-    if (sc->acceleration_breaks && sc->drum_mode != HD_DRUM_MODE_DRIVEN && !h->external) {
-        /* the prescribed loop's acceleration jumps at the trapezoid's phase boundaries (with
-         * co-simulated bodies the engine's step samples the jump; the ropes follow it) */
+    if (sc->acceleration_breaks && sc->drum_mode != HD_DRUM_MODE_DRIVEN) {
+        /* the prescribed loop's acceleration jumps at the trapezoid's phase boundaries; with
+         * co-simulated bodies the ropes end their steps there but cannot restart, the ends'
+         * accelerations being the engine's (hd_cosim.c splits the coupled step) */
         double tb[4];
-        hd_model_set_breaks(m, tb, hd_profile_breaks(&h->prof, tb));
+        hd_model_set_breaks(m, tb, hd_profile_breaks(&h->prof, tb), !h->external);
     }
     st = hd_model_finalize(m, err);
     if (st == HD_OK && sc->drum_mode == HD_DRUM_MODE_DRIVEN) {

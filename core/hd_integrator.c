@@ -185,7 +185,7 @@ hd_status hd_integrator_start(hd_integrator *it, double t0, const double *q0, co
         memcpy(it->q, it->rhs, (size_t)nq * sizeof(double));
     }
     /* consistent accelerations (from the right limit when the kinematics jump at t0) */
-    if (break_in(m, t0 - 1e-12 * (1 + fabs(t0)), t0 + 1e-12 * (1 + fabs(t0))) >= 0)
+    if (m->break_restart && break_in(m, t0 - 1e-12 * (1 + fabs(t0)), t0 + 1e-12 * (1 + fabs(t0))) >= 0)
         set_frame(it, nextafter(t0, INFINITY));
     st = consistent_accelerations(it, "the initial accelerations", err);
     it->frame.t = t0;
@@ -536,10 +536,12 @@ static hd_status advance_across_breaks(hd_integrator *it, double h, double tb, h
         double piece = at_end ? (it->t == it->break_save.t ? h : t1 - it->t) : tb - it->t;
         st = advance(it, piece, nextafter(tb, -INFINITY), 0, err);
         if (st != HD_OK) break;
-        set_frame(it, nextafter(tb, INFINITY));
-        st = consistent_accelerations(it, "the accelerations after a jump of the kinematics", err);
+        if (it->m->break_restart) {
+            set_frame(it, nextafter(tb, INFINITY));
+            st = consistent_accelerations(it, "the accelerations after a jump of the kinematics", err);
+            it->stats.restarts++;
+        }
         it->t = at_end ? t1 : tb;
-        it->stats.restarts++;
         tb = at_end ? -1 : break_in(it->m, it->t + tol, t1 + tol);
     }
     if (st == HD_OK && it->t < t1) st = advance(it, t1 - it->t, t1, 0, err);

@@ -15,8 +15,9 @@
  *
  * A step across one of the model's breaks (a jump of the prescribed acceleration,
  * hd_model_set_breaks) ends on the break with the kinematics' left limit, restarts the
- * accelerations and multipliers from the right limit and goes on to t + h: the jump then
- * acts at its time, not anywhere within the step. */
+ * accelerations and multipliers from the right limit (unless the model's ends follow another
+ * solver's bodies) and goes on to t + h: the jump then acts at its time, not anywhere within
+ * the step. */
 #ifndef HD_INTEGRATOR_H
 #define HD_INTEGRATOR_H
 

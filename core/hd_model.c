@@ -94,8 +94,9 @@ void hd_model_set_kinematics(hd_model *m, hd_kinematics_fn fn, const void *ctx)
     m->kin_ctx = ctx;
 }
 
-void hd_model_set_breaks(hd_model *m, const double *t, int n)
+void hd_model_set_breaks(hd_model *m, const double *t, int n, int restart)
 {
+    m->break_restart = restart;
     m->n_breaks = n < HD_MAX_BREAKS ? (n > 0 ? n : 0) : HD_MAX_BREAKS;
     for (int k = 0; k < m->n_breaks; k++) m->breaks[k] = t[k];
 }

@@ -98,9 +98,10 @@ typedef struct {
     hd_kinematics_fn kinematics;
     const void *kin_ctx;
     /* times at which the kinematics' accelerations jump (ascending): the integrator ends a
-     * step on each and restarts from its right limit (hd_integrator.h) */
+     * step on each and, with break_restart, restarts from its right limit (hd_integrator.h);
+     * without, where the accelerations of the ends are another solver's, it only ends there */
     double breaks[HD_MAX_BREAKS];
-    int n_breaks;
+    int n_breaks, break_restart;
     /* sparse pattern of the Newton matrix [S G^T; G 0] (compressed columns) and where each
      * model entry lives in it */
     int nnz;
@@ -141,8 +142,9 @@ int hd_model_add_body(hd_model *m, const char *name, double c, double k);
 int hd_model_add_constraint(hd_model *m, const char *name, int sec, hd_field field, int end,
                             int n_body, const int *body, const double *coef);
 void hd_model_set_kinematics(hd_model *m, hd_kinematics_fn fn, const void *ctx);
-/* The kinematics' breaks (ascending, at most HD_MAX_BREAKS; more are ignored). */
-void hd_model_set_breaks(hd_model *m, const double *t, int n);
+/* The kinematics' breaks (ascending, at most HD_MAX_BREAKS; more are ignored); restart: the
+ * integrator restarts the accelerations from each break's right limit. */
+void hd_model_set_breaks(hd_model *m, const double *t, int n, int restart);
 /* Builds integrals, quadrature tables and the sparse pattern. */
 hd_status hd_model_finalize(hd_model *m, hd_error *err);
 

@@ -3,9 +3,10 @@
  * each engine, for every engine plugin this build made (HD_HAVE_*: one that does not load
  * fails, it is not skipped) and each of its integrators or steppers. The reference is the
  * native run at h = 0.125 ms; how converged it is, is printed (native at 0.25 ms against
- * it). The engines sample the jumps of the trapezoid's acceleration at their step, a first-
- * order error the native DAE avoids (numerics.acceleration_breaks); the order of the coupling
- * itself is measured against a native reference that samples them too. */
+ * it). The co-simulated step is split on the jumps of the trapezoid's acceleration like the
+ * native one, but the ropes cannot restart there (the ends' accelerations are the engine's),
+ * which leaves an error of first order at the three jumps; the order of the coupling itself is
+ * therefore measured on the jerk-limited profile (motion.j_max = 0.5), which has none. */
 #include <stdio.h>
 #include <string.h>
 
@@ -70,11 +71,11 @@ int main(void)
      * modes would make this test take ten times as long) */
     sc.N_y = 8;
     const double T = 30.0;
-    hd_run_result ref, fine, ref_sampled;
-    hd_scenario sampled = sc;
-    sampled.acceleration_breaks = 0;
+    hd_run_result ref, fine, ref_smooth;
+    hd_scenario smooth = sc;
+    smooth.j_max = 0.5;
     if (native_run(sc, 1.25e-4, T, &ref) || native_run(sc, 2.5e-4, T, &fine) ||
-        native_run(sampled, 1.25e-4, T, &ref_sampled))
+        native_run(smooth, 1.25e-4, T, &ref_smooth))
         return tu_finish() + 1;
     printf("relative L2 error [%%] against native at h = 0.125 ms over 0..%.0f s\n  %-34s", T, "run");
     for (int c = 0; c < NCH; c++) printf(" %10s", channels[c]);
@@ -118,16 +119,20 @@ int main(void)
         }
         CHECK(eb[0] > ea[0] && eb[1] > ea[1] && eb[2] > ea[2], "%s: the errors at h = 1 ms are larger than at 0.25 ms", names[i]);
         /* a higher-order engine must not be wasted: with the iterated coupling (trapezoidal
-         * loads) RK4 and the exact integrator converge faster than first order */
+         * loads) RK4 and the exact integrator converge at second order where the profile is
+         * smooth */
         if (strstr(names[i], "rk4") || !strcmp(names[i], "native-cosim")) {
+            hd_run_result as, bs;
             double order = INFINITY, sa[NCH], sb[NCH];
-            snprintf(label, sizeof label, "  same, jumps sampled, 0.25 ms");
-            row(label, &a, &ref_sampled, sa);
-            snprintf(label, sizeof label, "  same, jumps sampled, 1 ms");
-            row(label, &b, &ref_sampled, sb);
+            if (cosim_run(smooth, &br, 2.5e-4, T, &as) || cosim_run(smooth, &br, 1e-3, T, &bs)) return tu_finish() + 1;
+            snprintf(label, sizeof label, "  j_max = 0.5, 0.25 ms");
+            row(label, &as, &ref_smooth, sa);
+            snprintf(label, sizeof label, "  j_max = 0.5, 1 ms");
+            row(label, &bs, &ref_smooth, sb);
             for (int c = 0; c < 3; c++) order = fmin(order, log(sb[c] / sa[c]) / log(4.0));
-            CHECK(order > 1.05, "%s: observed order from 1 ms to 0.25 ms above 1 on every conveyance and the pulley, "
-                  "against the native DAE with the jumps sampled too (lowest %.2f)", names[i], order);
+            CHECK(order > 1.8, "%s: second order from 1 ms to 0.25 ms on every conveyance and the pulley, on the "
+                  "jerk-limited profile (lowest %.2f)", names[i], order);
+            hd_run_result_free(&as), hd_run_result_free(&bs);
         }
         hd_run_result_free(&a), hd_run_result_free(&b);
         /* the whole trip at the default step: no blow-up with the 4 t pulley on 853 m of rope */
@@ -139,6 +144,6 @@ int main(void)
         hd_run_result_free(&full);
         hd_backend_unload(&br);
     }
-    hd_run_result_free(&ref), hd_run_result_free(&fine), hd_run_result_free(&ref_sampled);
+    hd_run_result_free(&ref), hd_run_result_free(&fine), hd_run_result_free(&ref_smooth);
     return tu_finish();
 }
