@@ -357,14 +357,9 @@ static hd_status coupled_step(hd_cosim *cs, double h, hd_error *err)
  * end is left to the ropes' own step, which ends on its left limit. */
 hd_status hd_cosim_advance(hd_cosim *cs, double h, hd_error *err)
 {
-    const hd_model *m = &cs->hoist.model;
-    double t = cs->it.t, snap = 1e-6 * h;
-    for (int k = 0; k < m->n_breaks; k++) {
-        double tb = m->breaks[k];
-        if (tb > t + snap && tb < t + h - snap) {
-            hd_status st = coupled_step(cs, tb - t, err);
-            return st != HD_OK ? st : coupled_step(cs, t + h - cs->it.t, err);
-        }
-    }
-    return coupled_step(cs, h, err);
+    double t = cs->it.t, snap = HD_BREAK_SNAP * h;
+    double tb = hd_model_break_in(&cs->hoist.model, t + snap, t + h - snap);
+    if (!(tb >= 0)) return coupled_step(cs, h, err);
+    hd_status st = coupled_step(cs, tb - t, err);
+    return st != HD_OK ? st : hd_cosim_advance(cs, t + h - cs->it.t, err);
 }

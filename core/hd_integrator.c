@@ -123,19 +123,6 @@ static hd_status start_failed(hd_integrator *it, const char *what, hd_error *err
     return hd_error_set(err, HD_ENUMERIC, "computing %s at t = %.6f s failed: %s; %s", what, it->t, reason, state);
 }
 
-/* A break this close (relative to h) to a step's end is taken at the end: the prescribed ends
- * are then off by v BREAK_SNAP h for one step (34 nm at 13.66 m/s and h = 2.5 ms), while a piece
- * of a step this short is still well conditioned (its matrix is M / h^2 dominated). */
-#define BREAK_SNAP 1e-6
-
-/* The first kinematic break in (a, b], or -1. */
-static double break_in(const hd_model *m, double a, double b)
-{
-    for (int k = 0; k < m->n_breaks; k++)
-        if (m->breaks[k] > a && m->breaks[k] <= b) return m->breaks[k];
-    return -1;
-}
-
 /* Consistent accelerations and multipliers of the present q, qd, with the frame it->frame:
  * M qdd + G^T y = Q - C qd - K q - f, G qdd = g''. The generalized-alpha acceleration
  * variable restarts from them. */
@@ -185,8 +172,8 @@ hd_status hd_integrator_start(hd_integrator *it, double t0, const double *q0, co
         memcpy(it->q, it->rhs, (size_t)nq * sizeof(double));
     }
     /* consistent accelerations (from the right limit when the kinematics jump at t0) */
-    if (m->break_restart && break_in(m, t0 - 1e-12 * (1 + fabs(t0)), t0 + 1e-12 * (1 + fabs(t0))) >= 0)
-        set_frame(it, nextafter(t0, INFINITY));
+    double near = 1e-12 * (1 + fabs(t0));
+    if (m->break_restart && hd_model_break_in(m, t0 - near, t0 + near) >= 0) set_frame(it, nextafter(t0, INFINITY));
     st = consistent_accelerations(it, "the initial accelerations", err);
     it->frame.t = t0;
     return st;
@@ -524,11 +511,11 @@ static hd_status advance(hd_integrator *it, double h, double t_end, int depth, h
  * at the step's end, the jump would act as if it happened anywhere within the step, an error
  * of the order of h in everything it excites. Instead the step ends on the break with the
  * frame's left limit, the accelerations and multipliers restart from the right limit (as at
- * t = 0), and the rest of the step follows. A break closer than BREAK_SNAP h to the step's end is
- * taken at the end. */
+ * t = 0), and the rest of the step follows. A break closer than HD_BREAK_SNAP h to the step's
+ * end is taken at the end. */
 static hd_status advance_across_breaks(hd_integrator *it, double h, double tb, hd_error *err)
 {
-    double t1 = it->t + h, tol = BREAK_SNAP * h;
+    double t1 = it->t + h, tol = HD_BREAK_SNAP * h;
     hd_integrator_save(it, &it->break_save);
     hd_status st = HD_OK;
     while (st == HD_OK && tb >= 0) {
@@ -542,7 +529,7 @@ static hd_status advance_across_breaks(hd_integrator *it, double h, double tb, h
             it->stats.restarts++;
         }
         it->t = at_end ? t1 : tb;
-        tb = at_end ? -1 : break_in(it->m, it->t + tol, t1 + tol);
+        tb = at_end ? -1 : hd_model_break_in(it->m, it->t + tol, t1 + tol);
     }
     if (st == HD_OK && it->t < t1) st = advance(it, t1 - it->t, t1, 0, err);
     if (st != HD_OK) hd_integrator_restore(it, &it->break_save);
@@ -553,7 +540,7 @@ hd_status hd_integrator_advance(hd_integrator *it, double h, hd_error *err)
 {
     hd_error local;
     if (!err) err = &local;
-    double tb = break_in(it->m, it->t + BREAK_SNAP * h, it->t + h * (1 + BREAK_SNAP));
+    double tb = hd_model_break_in(it->m, it->t + HD_BREAK_SNAP * h, it->t + h * (1 + HD_BREAK_SNAP));
     return tb >= 0 ? advance_across_breaks(it, h, tb, err) : advance(it, h, it->t + h, 0, err);
 }
 

@@ -101,6 +101,13 @@ void hd_model_set_breaks(hd_model *m, const double *t, int n, int restart)
     for (int k = 0; k < m->n_breaks; k++) m->breaks[k] = t[k];
 }
 
+double hd_model_break_in(const hd_model *m, double a, double b)
+{
+    for (int k = 0; k < m->n_breaks; k++)
+        if (m->breaks[k] > a && m->breaks[k] <= b) return m->breaks[k];
+    return -1;
+}
+
 /* Gauss points for the quadratic and cubic coupling: the integrands are products of three
  * or four slopes. As many points as functions (times the lateral map's stretch, where the
  * mapped functions oscillate faster), plus 8, changes the default trip by less than 1e-4

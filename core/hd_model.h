@@ -145,6 +145,13 @@ void hd_model_set_kinematics(hd_model *m, hd_kinematics_fn fn, const void *ctx);
 /* The kinematics' breaks (ascending, at most HD_MAX_BREAKS; more are ignored); restart: the
  * integrator restarts the accelerations from each break's right limit. */
 void hd_model_set_breaks(hd_model *m, const double *t, int n, int restart);
+/* The first break in (a, b], or -1. */
+double hd_model_break_in(const hd_model *m, double a, double b);
+/* A break this close (relative to the step) to a step's end is taken at the end: the
+ * prescribed ends are then off by v HD_BREAK_SNAP h for one step (34 nm at 13.66 m/s and
+ * h = 2.5 ms), while a piece of a step this short is still well conditioned (its matrix is
+ * M / h^2 dominated). */
+#define HD_BREAK_SNAP 1e-6
 /* Builds integrals, quadrature tables and the sparse pattern. */
 hd_status hd_model_finalize(hd_model *m, hd_error *err);
 
