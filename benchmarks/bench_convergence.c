@@ -279,6 +279,9 @@ int main(int argc, char **argv)
         {"tension", "h = 1.25 ms", {"numerics.h=0.00125"}, {"numerics.h=0.0003125"}},
         {"tension", "h = 0.625 ms", {"numerics.h=0.000625"}, {"numerics.h=0.0003125"}},
         {"tension", "h = 2.5 ms, c_p = 2e5", {"pulley.c_p=2e5"}, {"pulley.c_p=2e5", "numerics.h=0.0003125"}},
+        /* the trapezoid's jumps excite the loop's lightly damped modes; a drive with limited
+         * jerk (a_max / j_max = 1.5 s) hardly does */
+        {"tension", "h = 2.5 ms, jerk-limited, j_max = 0.5 m/s^3", {"motion.j_max=0.5"}, {"motion.j_max=0.5", "numerics.h=0.0003125"}},
     };
     static const comparison cases[] = {
         {"base", "default resolution", {NULL}, {ALL_DOUBLED}},
