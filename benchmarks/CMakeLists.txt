@@ -32,7 +32,7 @@ target_include_directories(lumped_check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME lumped_check COMMAND lumped_check)
 
 add_executable(bench_convergence bench_convergence.c)
-target_link_libraries(bench_convergence hoistdyn_core)
+target_link_libraries(bench_convergence hoistdyn_core bench_json)
 # the campaign machinery (cli/campaign_*.c) per run against a bare trip
 add_executable(bench_campaign bench_campaign.c ${CMAKE_SOURCE_DIR}/cli/campaign_row.c
                ${CMAKE_SOURCE_DIR}/cli/campaign_journal.c ${CMAKE_SOURCE_DIR}/cli/campaign_pool.c

@@ -14,6 +14,7 @@
 
 #include <cjson/cJSON.h>
 
+#include "bench_json.h"
 #include "hd_run.h"
 
 /* What the acceptance of a resolution looks at (docs/model.md, "Resolution"). */
@@ -310,6 +311,10 @@ int main(int argc, char **argv)
     cJSON *doc = cJSON_CreateObject();
     cJSON_AddStringToObject(doc, "benchmark", "convergence");
     cJSON_AddStringToObject(doc, "hoistdyn_version", HD_VERSION);
+    cJSON_AddStringToObject(doc, "about", "relative errors of each candidate against its reference run, "
+                                          "metrics as in docs/model.md (\"Resolution\"); cpu_s = process CPU of one run");
+    cJSON *machine = bench_json_machine();
+    if (machine) cJSON_AddItemToObject(doc, "machine", machine);
     cJSON_AddItemToObject(doc, "rows", rows);
     char *text = cJSON_Print(doc);
     FILE *f = json ? fopen(json, "w") : NULL;
