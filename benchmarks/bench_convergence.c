@@ -4,7 +4,7 @@
  * paper's base case and its other studies (c_p = 2e5, V_max = 12 and 15, traditional).
  * A program, not a test: it measures and prints a table, and writes it as JSON.
  *
- *   bench_convergence [--quick] [--json FILE] [--help] */
+ *   bench_convergence [--quick] [--json-dir DIR] [--help] */
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
@@ -244,21 +244,28 @@ static void header(void)
 int main(int argc, char **argv)
 {
     static const struct option opts[] = {{"quick", no_argument, NULL, 'q'},
-                                         {"json", required_argument, NULL, 'j'},
+                                         {"json-dir", required_argument, NULL, 'j'},
                                          {"help", no_argument, NULL, 'h'}, {NULL, 0, NULL, 0}};
     int quick = 0, o;
-    const char *json = "benchmarks/results/convergence.json";
+    const char *json_dir = NULL;
     while ((o = getopt_long(argc, argv, "qj:h", opts, NULL)) != -1) {
         if (o == 'q') quick = 1;
-        else if (o == 'j') json = optarg;
+        else if (o == 'j') json_dir = optarg;
         else {
-            printf("usage: bench_convergence [--quick] [--json FILE]\n"
+            printf("usage: bench_convergence [--quick] [--json-dir DIR]\n"
                    "  every discretisation parameter of the default trip against twice its\n"
-                   "  resolution; --quick: the default resolution only\n");
+                   "  resolution; --quick: the default resolution only (its JSON is\n"
+                   "  convergence_quick.json, so that it does not replace the full study's)\n"
+                   "  --json-dir: where the JSON goes (default benchmarks/results)\n");
             return o == 'h' ? 0 : 2;
         }
     }
-    rows = cJSON_CreateArray();
+    /* the document, with the machine, written under a temporary name and renamed (bench_json.h) */
+    cJSON *doc = bench_json_new(quick ? "convergence_quick" : "convergence",
+                                "relative errors of each candidate against its reference run, metrics as in "
+                                "docs/model.md (\"Resolution\"); cpu_s = process CPU of one run");
+    rows = doc ? bench_json_table(doc, "comparisons", "one row per candidate and reference") : NULL;
+    if (!rows) die("the JSON document", "out of memory");
     header();
     /* every parameter against twice its resolution; the lateral rows in both bases (the
      * paper's uniform sines and the default travel-time coordinate) */
@@ -308,23 +315,7 @@ int main(int argc, char **argv)
         compare(&q);
     }
     for (size_t i = 0; i < (quick ? 1 : sizeof cases / sizeof *cases); i++) compare(&cases[i]);
-    cJSON *doc = cJSON_CreateObject();
-    cJSON_AddStringToObject(doc, "benchmark", "convergence");
-    cJSON_AddStringToObject(doc, "hoistdyn_version", HD_VERSION);
-    cJSON_AddStringToObject(doc, "about", "relative errors of each candidate against its reference run, "
-                                          "metrics as in docs/model.md (\"Resolution\"); cpu_s = process CPU of one run");
-    cJSON *machine = bench_json_machine();
-    if (machine) cJSON_AddItemToObject(doc, "machine", machine);
-    cJSON_AddItemToObject(doc, "rows", rows);
-    char *text = cJSON_Print(doc);
-    FILE *f = json ? fopen(json, "w") : NULL;
-    if (f) {
-        fputs(text, f);
-        fclose(f);
-    } else if (json) {
-        fprintf(stderr, "bench_convergence: cannot write %s\n", json);
-    }
-    free(text);
+    int bad = bench_json_write(doc, json_dir);
     cJSON_Delete(doc);
-    return 0;
+    return bad ? 1 : 0;
 }

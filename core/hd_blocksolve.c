@@ -146,8 +146,8 @@ hd_status hd_blocksolve_factor(hd_blocksolve *bs, const hd_frame *fr, double cm,
  * blocks scaled by f != 1 (bscale) changed by D = (f - 1) G_b inv_b G_b^T on their pairs, by
  * the Woodbury identity on the factored Z:
  *     Zs^-1 = Z^-1 - Z^-1 E (I + D E^T Z^-1 E)^-1 D E^T Z^-1,
- * with the small matrix I + D Z^-1_SS (at most two constraints per block) factored once for
- * the scales of a step. */
+ * with the small matrix I + D Z^-1_SS (D couples the constraints of one block: two per lateral
+ * family here, at most HD_ZS_PARTNERS) factored once for the scales of a step. */
 static void scaled_schur_solve(hd_blocksolve *bs, const double *bscale, const double *z, double *y)
 {
     int nc = bs->m->n_con;
